@@ -1,0 +1,104 @@
+cmake_minimum_required(VERSION 3.25)
+project(Photic VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PHOTIC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PHOTIC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PHOTIC_BUILD_BENCH "Build photic-bench (Google Benchmark)" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+if(PHOTIC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(OpenMesh REQUIRED)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+# ---- the core library: every stage of the pipeline -------------------------
+# PHOTIC_ONLY_MODULES (developer aid): build only these src/ and tests/ folders,
+# e.g. -DPHOTIC_ONLY_MODULES="core;mesh", while other modules are in progress.
+set(PHOTIC_ONLY_MODULES "" CACHE STRING "Build only these modules (empty: all)")
+if(PHOTIC_ONLY_MODULES)
+  set(PHOTIC_CORE_SOURCES "")
+  foreach(m ${PHOTIC_ONLY_MODULES})
+    file(GLOB msrc CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${m}/*.cpp)
+    list(APPEND PHOTIC_CORE_SOURCES ${msrc})
+  endforeach()
+else()
+  file(GLOB PHOTIC_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*.cpp)
+endif()
+add_library(photic_core STATIC ${PHOTIC_CORE_SOURCES})
+target_include_directories(photic_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(photic_core SYSTEM PRIVATE ${OPENMESH_INCLUDE_DIRS})
+target_compile_options(photic_core PRIVATE -Wall -Wextra)
+target_compile_definitions(photic_core PRIVATE _USE_MATH_DEFINES)
+target_link_libraries(photic_core
+  PUBLIC TBB::tbb
+  PRIVATE OpenMeshCore OpenMeshTools nlohmann_json::nlohmann_json embree
+          OpenImageIO::OpenImageIO PkgConfig::CAIRO)
+
+# ---- shells -----------------------------------------------------------------
+if(PHOTIC_ONLY_MODULES)
+  set(PHOTIC_BUILD_BENCH OFF)
+else()
+add_executable(photic-render app/photic-render/main.cpp)
+target_link_libraries(photic-render PRIVATE photic_core CLI11::CLI11)
+target_compile_options(photic-render PRIVATE -Wall -Wextra)
+endif()
+
+if(PHOTIC_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB PHOTIC_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+  add_executable(photic-bench ${PHOTIC_BENCH_SOURCES})
+  target_link_libraries(photic-bench PRIVATE photic_core benchmark::benchmark)
+endif()
+
+if(PHOTIC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest CONFIG REQUIRED)
+  include(GoogleTest)
+  # One test executable per folder of tests/, so a module's tests build and run alone.
+  file(GLOB PHOTIC_TEST_DIRS LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/tests/*)
+  foreach(dir ${PHOTIC_TEST_DIRS})
+    if(IS_DIRECTORY ${dir})
+      get_filename_component(name ${dir} NAME)
+      file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+      set(wanted ON)
+      if(PHOTIC_ONLY_MODULES AND NOT name IN_LIST PHOTIC_ONLY_MODULES)
+        set(wanted OFF)
+      endif()
+      if(srcs AND wanted AND NOT name STREQUAL "data")
+        add_executable(test_${name} ${srcs})
+        target_link_libraries(test_${name} PRIVATE photic_core GTest::gtest_main GTest::gmock)
+        target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+        target_compile_definitions(test_${name} PRIVATE
+          PHOTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+        gtest_discover_tests(test_${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+          PROPERTIES ENVIRONMENT "PHOTIC_RENDER=${PROJECT_BINARY_DIR}/photic-render"
+          DISCOVERY_TIMEOUT 60)
+        if(TARGET photic-render)
+          add_dependencies(test_${name} photic-render)
+        endif()
+      endif()
+    endif()
+  endforeach()
+endif()

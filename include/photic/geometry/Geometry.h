@@ -1,0 +1,95 @@
+// Geometric quantities of a triangle mesh, each computed on first use and
+// cached (as trimesh2's need_*() / geometry-central's require*()), so callers
+// never order precomputation by hand. SPEC 1.4, 1.5.
+//
+// Thread safety: the lazily computed caches are guarded by std::call_once, so a
+// const Geometry may be shared between threads.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "photic/geometry/GradientOperator.h"
+#include "photic/mesh/TriMesh.h"
+
+namespace photic {
+
+// Undirected edges and their incidences.
+struct MeshTopology {
+  // Edge e joins edgeVertices[e][0] < edgeVertices[e][1].
+  std::vector<std::array<int, 2>> edgeVertices;
+  // The one or two faces of edge e; edgeFaces[e][1] == -1 on the boundary.
+  std::vector<std::array<int, 2>> edgeFaces;
+  // faceEdges[f][i] is the edge from corner i to corner (i+1)%3.
+  std::vector<std::array<int, 3>> faceEdges;
+  // Faces around each vertex, CSR: vertexFaces[vertexFaceStart[v] .. vertexFaceStart[v+1]).
+  std::vector<int> vertexFaceStart, vertexFaces;
+  // Vertex one-ring neighbours, CSR like vertexFaces.
+  std::vector<int> vertexNeighborStart, vertexNeighbors;
+  std::vector<std::uint8_t> boundaryVertex;  // 1 when the vertex lies on a boundary edge
+
+  std::size_t edgeCount() const { return edgeVertices.size(); }
+};
+
+// Orthonormal tangent basis (u_v, w_v) per vertex, perpendicular to n_v,
+// with u × w = n (right-handed).
+struct TangentFrames {
+  std::vector<Vec3> u, w;
+};
+
+struct GeometryOptions {
+  // Bilateral normal smoothing (SPEC 1.5). smoothNormals = false keeps the raw
+  // area-angle vertex normals. smoothingRadius <= 0 picks the automatic radius
+  // (2 × the mean edge length).
+  bool smoothNormals = false;
+  double smoothingRadius = 0;
+};
+
+class Geometry {
+ public:
+  explicit Geometry(TriMesh mesh, GeometryOptions options = {});
+  ~Geometry();
+  Geometry(const Geometry&) = delete;
+  Geometry& operator=(const Geometry&) = delete;
+
+  const TriMesh& mesh() const { return mesh_; }
+  const GeometryOptions& options() const { return options_; }
+  std::size_t vertexCount() const { return mesh_.positions.size(); }
+  std::size_t faceCount() const { return mesh_.faces.size(); }
+
+  const MeshTopology& topology() const;
+  // Unit face normals N_T (right-hand rule over the corner order).
+  const std::vector<Vec3>& faceNormals() const;
+  // Face areas A_T.
+  const std::vector<double>& faceAreas() const;
+  // Vertex normals weighted by corner angle (Max-style angle weighting, see docs/pel.md);
+  // bilaterally smoothed when options().smoothNormals.
+  const std::vector<Vec3>& vertexNormals() const;
+  // The unsmoothed normals, whatever the options.
+  const std::vector<Vec3>& rawVertexNormals() const;
+  const TangentFrames& tangentFrames() const;
+  // Mixed Voronoi area of each corner (Meyer et al. 2003): cornerAreas()[f][i]
+  // is the part of face f closest to its corner i; non-obtuse faces use the
+  // Voronoi (cotangent) split, obtuse faces A/2 at the obtuse corner, A/4 at the others.
+  const std::vector<std::array<double, 3>>& cornerAreas() const;
+  // Mixed Voronoi vertex areas A_v = Σ of its corner areas.
+  const std::vector<double>& vertexAreas() const;
+  // The per-face → per-vertex gradient operator of SPEC 1.4, in vertex frames.
+  const VertexGradientOperator& vertexGradient() const;
+
+  double meanEdgeLength() const;
+  // Radius of the bounding sphere around the bounding-box centre.
+  double boundingRadius() const;
+  Vec3 boundingCenter() const;
+  // The automatic bilateral smoothing radius (2 × mean edge length).
+  double defaultSmoothingRadius() const;
+
+ private:
+  struct Cache;
+  TriMesh mesh_;
+  GeometryOptions options_;
+  std::unique_ptr<Cache> cache_;
+};
+
+}  // namespace photic

@@ -1,0 +1,42 @@
+// The data every line stage produces: 3D polylines on the surface with
+// per-vertex attributes. Later stages (visibility, strokes, output) read it.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "photic/core/vec.h"
+
+namespace photic {
+
+struct LineVertex {
+  Vec3 position;          // on the surface, working space
+  Vec3 normal;            // unit surface normal interpolated at the point
+  double gradientMagnitude = 0;  // |∇f| (PEL) or the line type's own strength density
+  int face = -1;          // a face the point lies on (the face of the following segment)
+};
+
+struct Polyline {
+  std::vector<LineVertex> vertices;
+  bool closed = false;     // the last vertex joins the first
+  double strength = 0;     // ∫ |∇f| ds (SPEC 1.4 step 7), or the type's analogue
+};
+
+// Line types known to the pipeline; their names are used in the scene file,
+// on the command line and as SVG layer names.
+enum class LineType { Pel, Contour, MeshContour };
+
+struct LineSet {
+  LineType type = LineType::Pel;
+  std::vector<Polyline> lines;
+
+  std::size_t vertexCount() const;
+  double totalLength() const;  // working-space units
+};
+
+std::string toString(LineType type);               // "pel", "contours", "mesh-contours"
+LineType lineTypeFromString(const std::string& s);  // throws ParameterError
+
+// Length of a polyline (including the closing segment of a loop).
+double polylineLength(const Polyline& line);
+
+}  // namespace photic

@@ -1,0 +1,36 @@
+// Zero-crossing tracing shared by every line type that is the zero set of a
+// per-vertex scalar (PELs, smooth contours, ...). SPEC 1.4 steps 5–6.
+#pragma once
+#include <vector>
+
+#include "photic/lines/LineSet.h"
+
+namespace photic {
+
+class Geometry;
+
+// One entry per mesh edge. t in (0,1) places the kept crossing at
+// (1-t)·p_a + t·p_b on edge (a,b) = topology().edgeVertices[e]; t < 0 means
+// the edge has no kept crossing. gradientMagnitude is the value stored on the
+// line vertex (interpolated by the caller with the same t).
+struct EdgeCrossings {
+  std::vector<float> t;
+  std::vector<float> gradientMagnitude;
+};
+
+// Linear zero crossing of a (value at a) and b (value at b): t = |a|/(|a|+|b|)
+// when a·b < 0, else -1.
+inline float zeroCrossing(double a, double b) {
+  if (!(a * b < 0)) return -1.f;
+  const double aa = a < 0 ? -a : a, bb = b < 0 ? -b : b;
+  return static_cast<float>(aa / (aa + bb));
+}
+
+// Joins the two kept crossings of every face that has exactly two into a
+// segment and chains segments through shared edges into polylines: open
+// curves end where a face has a single kept crossing or at the boundary;
+// everything else becomes closed loops. Deterministic: the result depends only
+// on the inputs, never on thread count. Strength is left 0 (see strength.h).
+std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCrossings& crossings);
+
+}  // namespace photic

@@ -1,0 +1,45 @@
+// The 2D drawing every output writer reads: named layers of styled polylines
+// in pixel coordinates (origin top-left, y down). The SVG and the PNG are both
+// drawn from this one struct, so they always agree.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "photic/core/vec.h"
+#include "photic/lighting/Camera.h"
+#include "photic/lines/LineSet.h"
+
+namespace photic {
+
+struct Polyline2D {
+  std::vector<Vec2> points;
+  bool closed = false;
+};
+
+struct LineStyle {
+  std::string color = "#000000";  // #rrggbb
+  double width = 1.5;             // pixels at the drawing's size
+  double opacity = 1.0;
+  bool dashed = false;
+};
+
+struct DrawingLayer {
+  std::string name;  // shown as the layer name in Inkscape, e.g. "pel" or "pel hidden"
+  LineStyle style;
+  std::vector<Polyline2D> polylines;
+};
+
+struct Drawing {
+  int width = 1024, height = 1024;
+  std::vector<DrawingLayer> layers;  // drawn in order: later layers on top
+};
+
+// Projects 3D polylines to pixels. Under perspective, parts behind the near
+// plane are cut away (a polyline may split in two).
+std::vector<Polyline2D> projectPolylines(const std::vector<Polyline>& lines, const Projector& projector);
+
+// "#rrggbb" → components in [0,1]; throws ParameterError on anything else.
+struct Rgb { double r = 0, g = 0, b = 0; };
+Rgb parseColor(const std::string& hex);
+
+}  // namespace photic

@@ -1,0 +1,35 @@
+// Writers for the 2D drawing. Every writer is atomic (temporary file + rename).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "photic/output/Drawing.h"
+
+namespace photic {
+
+// SVG 1.1: one <g> per layer (inkscape:groupmode="layer", inkscape:label),
+// stroke colour/width/opacity on the group, <polyline>/<polygon> elements,
+// viewBox "0 0 width height". Coordinates are printed with a fixed number of
+// decimals so the same drawing always gives the same bytes.
+std::string svgDocument(const Drawing& drawing);
+void writeSvg(const Drawing& drawing, const std::string& path);
+
+enum class Background { White, Transparent };
+
+// 8-bit RGBA, row-major from the top-left, straight (not premultiplied) alpha.
+struct RasterImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;
+};
+
+// Anti-aliased rendering of the drawing (round caps and joins) with cairo.
+RasterImage rasterize(const Drawing& drawing, Background background);
+// PNG through OpenImageIO.
+void writePng(const RasterImage& image, const std::string& path);
+void writePng(const Drawing& drawing, const std::string& path, Background background);
+
+// Reads a PNG back (used by tests and the comparison tool); throws InputError.
+RasterImage readPng(const std::string& path);
+
+}  // namespace photic

@@ -63,7 +63,7 @@ class Geometry {
   const std::vector<Vec3>& faceNormals() const;
   // Face areas A_T.
   const std::vector<double>& faceAreas() const;
-  // Vertex normals weighted by corner angle (Max-style angle weighting, see docs/pel.md);
+  // Vertex normals with Max's (1999) weights, cross(e1,e2)/(|e1|²|e2|²), exact on spheres;
   // bilaterally smoothed when options().smoothNormals.
   const std::vector<Vec3>& vertexNormals() const;
   // The unsmoothed normals, whatever the options.

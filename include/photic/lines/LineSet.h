@@ -28,6 +28,8 @@ enum class LineType { Pel, Contour, MeshContour };
 struct LineSet {
   LineType type = LineType::Pel;
   std::vector<Polyline> lines;
+  // The absolute strength threshold that was applied (0 when none).
+  double threshold = 0;
 
   std::size_t vertexCount() const;
   double totalLength() const;  // working-space units

@@ -42,4 +42,13 @@ std::vector<Polyline2D> projectPolylines(const std::vector<Polyline>& lines, con
 struct Rgb { double r = 0, g = 0, b = 0; };
 Rgb parseColor(const std::string& hex);
 
+// Dash and gap lengths in pixels for a dashed style. Both writers use it, so
+// the SVG and the PNG show the same dashes.
+struct DashPattern { double on = 0, off = 0; };
+DashPattern dashPattern(const LineStyle& style);
+
+// What every writer relies on: size >= 1, valid colours, finite widths >= 0,
+// opacities in [0,1], finite points. Throws ParameterError naming the layer.
+void validateDrawing(const Drawing& drawing);
+
 }  // namespace photic

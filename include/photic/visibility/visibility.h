@@ -4,7 +4,9 @@
 // along the segment. The result is a vector result, independent of any image
 // resolution.
 #pragma once
+#include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "photic/lighting/Camera.h"
@@ -26,6 +28,11 @@ class OcclusionTester {
   // first `offset` of it) to the viewer: the eye for perspective cameras, to
   // infinity along -forward for orthographic ones.
   bool visible(Vec3 p, const Camera& camera, double offset) const;
+  // The same test for many samples at once (result[i] = 1 when points[i] is
+  // visible); neighbouring samples share traversal work. result.size() must be
+  // at least points.size().
+  void visible(std::span<const Vec3> points, const Camera& camera, double offset,
+               std::span<std::uint8_t> result) const;
 
  private:
   struct Impl;

@@ -1,0 +1,127 @@
+// Everything needed to reproduce one drawing, as a plain value: the mesh, the
+// camera and lights in the model's own coordinates (as the file on disk has
+// them), the line types with their styles, and the output settings. The
+// pipeline (pipeline.h) maps the model-space parts into the mesh's normalised
+// working space, so a scene stays valid whatever normalisation the loader uses.
+#pragma once
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "photic/core/vec.h"
+#include "photic/lighting/Camera.h"
+#include "photic/lighting/lights.h"
+#include "photic/lines/LineSet.h"
+#include "photic/lines/strength.h"
+#include "photic/output/Drawing.h"
+#include "photic/output/writers.h"
+#include "photic/visibility/visibility.h"
+
+namespace photic {
+
+// The PEL threshold a new scene starts with. A percentile adapts to any model
+// and view until an absolute value has been calibrated on the bundled meshes;
+// kept in this one constant so it can be tuned.
+inline constexpr StrengthThreshold kDefaultPelThreshold{StrengthThreshold::Mode::Percentile, 40};
+
+struct SceneMesh {
+  std::string path;  // as usable from the current directory (scene files store it relative)
+  bool rejectNonManifold = false;
+};
+
+struct SceneGeometry {
+  bool smoothNormals = false;
+  double smoothingRadius = 0;  // MODEL units; 0 = automatic (2 × mean edge length)
+};
+
+// Orbit around the bounding-box centre.
+struct OrbitView {
+  double azimuthDegrees = 0;    // about +Y; 0 looks from +Z toward -Z
+  double elevationDegrees = 0;  // above the XZ plane
+  double distance = 0;          // multiple of the bounding radius; 0 = frame the whole model
+};
+
+// An explicit viewpoint, in model coordinates.
+struct LookAtView {
+  Vec3 eye{0, 0, 3};
+  Vec3 target{0, 0, 0};
+  Vec3 up{0, 1, 0};
+};
+
+struct SceneCamera {
+  std::variant<OrbitView, LookAtView> view = OrbitView{};
+  Camera::Projection projection = Camera::Projection::Perspective;
+  double fovYDegrees = 30;  // perspective: vertical field of view, in (0, 180)
+  double orthoHeight = 0;   // orthographic: MODEL units the image height spans; 0 = frame the model
+};
+
+// A region given as the vertices inside a sphere (model coordinates), so it
+// survives re-meshing; or as explicit vertex indices (as a GUI selection gives it).
+struct SphereRegion {
+  Vec3 center{0, 0, 0};
+  double radius = 0;  // model units, > 0
+};
+using VertexRegion = std::vector<int>;
+using LightRegion = std::variant<SphereRegion, VertexRegion>;
+
+struct SceneLight {
+  AuxiliaryLight::Type type = AuxiliaryLight::Type::Spot;
+  Vec3 position{0, 0, 0};   // model coordinates (spot, point)
+  // Spot: axis (zero = toward the region's centroid); directional: the
+  // direction the light travels. Unchanged by normalisation (uniform scale).
+  Vec3 direction{0, 0, 0};
+  double intensity = 1.0;
+  // Attenuation 1 / (kc + kl δ + kq δ²) with δ in WORKING-space units, so one
+  // set of constants behaves the same on models of any size.
+  double kc = 1.0, kl = 0.0, kq = 0.0;
+  double cutoffDegrees = 0;  // spot half-angle; 0 = just cover the region
+  LightRegion region = SphereRegion{};
+};
+
+struct SceneLights {
+  MainLight main = MainLight::Headlight;
+  double mainIntensity = 1.0;
+  std::vector<SceneLight> auxiliary;
+};
+
+struct LineTypeSettings {
+  bool enabled = false;
+  StrengthThreshold threshold{StrengthThreshold::Mode::Absolute, 0.0};
+  LineStyle visible;
+  LineStyle hidden;
+};
+
+struct SceneOutput {
+  int width = 1024, height = 1024;
+  Background background = Background::White;
+  bool hiddenLines = false;  // also draw the hidden parts (dashed layers below the visible ones)
+};
+
+struct Scene {
+  SceneMesh mesh;
+  SceneGeometry geometry;
+  SceneCamera camera;
+  SceneLights lights;
+  LineTypeSettings pel, contours, meshContours;
+  SceneOutput output;
+  VisibilityParameters visibility;
+
+  // Starts from the artist-facing defaults (see defaultScene()).
+  Scene();
+
+  LineTypeSettings& lineType(LineType type);
+  const LineTypeSettings& lineType(LineType type) const;
+};
+
+// The line types in drawing order (also the order of stats and SVG layers).
+inline constexpr LineType kAllLineTypes[] = {LineType::Pel, LineType::Contour, LineType::MeshContour};
+
+// Checks ranges the type system cannot (sizes >= 1, finite numbers, fov in
+// (0,180), radii > 0, colours "#rrggbb", ...). Throws ParameterError whose
+// message names the field, e.g. "output.width must be >= 1 (got 0)".
+void validateScene(const Scene& scene);
+
+// Shortest text that parses back to the same threshold: "0.2", "p60".
+std::string thresholdToString(const StrengthThreshold& t);
+
+}  // namespace photic

@@ -1,0 +1,200 @@
+// Geometry: lazily computed, cached per-mesh quantities (SPEC 1.4).
+#include "photic/geometry/Geometry.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+#include "geometry_internal.h"
+
+namespace photic {
+
+struct Geometry::Cache {
+  std::once_flag topologyOnce, faceOnce, rawNormalOnce, normalOnce, frameOnce, areaOnce, gradientOnce,
+      boundsOnce;
+  MeshTopology topology;
+  std::vector<Vec3> faceNormals;
+  std::vector<double> faceAreas;
+  std::vector<Vec3> rawNormals, normals;
+  TangentFrames frames;
+  std::vector<std::array<double, 3>> cornerAreas;
+  std::vector<double> vertexAreas;
+  VertexGradientOperator gradient;
+  double meanEdge = 0, radius = 0;
+  Vec3 center;
+};
+
+Geometry::Geometry(TriMesh mesh, GeometryOptions options)
+    : mesh_(std::move(mesh)), options_(options), cache_(std::make_unique<Cache>()) {}
+Geometry::~Geometry() = default;
+
+const MeshTopology& Geometry::topology() const {
+  std::call_once(cache_->topologyOnce, [&] { cache_->topology = detail::buildTopology(mesh_); });
+  return cache_->topology;
+}
+
+namespace {
+template <class F>
+void parallelFor(std::size_t n, F&& body) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) body(i);
+  });
+}
+}  // namespace
+
+const std::vector<Vec3>& Geometry::faceNormals() const {
+  std::call_once(cache_->faceOnce, [&] {
+    const auto& P = mesh_.positions;
+    cache_->faceNormals.resize(mesh_.faces.size());
+    cache_->faceAreas.resize(mesh_.faces.size());
+    parallelFor(mesh_.faces.size(), [&](std::size_t f) {
+      const auto& t = mesh_.faces[f];
+      const Vec3 c = cross(P[t[1]] - P[t[0]], P[t[2]] - P[t[0]]);
+      const double n = norm(c);
+      cache_->faceNormals[f] = n > 0 ? c / n : Vec3{};
+      cache_->faceAreas[f] = 0.5 * n;
+    });
+  });
+  return cache_->faceNormals;
+}
+
+const std::vector<double>& Geometry::faceAreas() const {
+  faceNormals();
+  return cache_->faceAreas;
+}
+
+const std::vector<Vec3>& Geometry::rawVertexNormals() const {
+  std::call_once(cache_->rawNormalOnce, [&] {
+    const auto& topo = topology();
+    const auto& P = mesh_.positions;
+    auto& N = cache_->rawNormals;
+    N.assign(P.size(), Vec3{});
+    // Max (1999): each face contributes its normal scaled by sin(angle)/(|e1||e2|),
+    // i.e. cross(e1, e2)/(|e1|²|e2|²); the result is exact on a sphere.
+    parallelFor(P.size(), [&](std::size_t v) {
+      Vec3 sum;
+      for (int k = topo.vertexFaceStart[v]; k < topo.vertexFaceStart[v + 1]; ++k) {
+        const auto& t = mesh_.faces[topo.vertexFaces[k]];
+        const int i = t[0] == int(v) ? 0 : (t[1] == int(v) ? 1 : 2);
+        const Vec3 e1 = P[t[(i + 1) % 3]] - P[v], e2 = P[t[(i + 2) % 3]] - P[v];
+        const double l = squaredNorm(e1) * squaredNorm(e2);
+        if (l > 0) sum += cross(e1, e2) / l;
+      }
+      N[v] = normalized(sum);
+    });
+  });
+  return cache_->rawNormals;
+}
+
+const std::vector<Vec3>& Geometry::vertexNormals() const {
+  if (!options_.smoothNormals) return rawVertexNormals();
+  std::call_once(cache_->normalOnce, [&] {
+    const double r = options_.smoothingRadius > 0 ? options_.smoothingRadius : defaultSmoothingRadius();
+    cache_->normals = detail::bilateralSmoothNormals(mesh_, topology(), rawVertexNormals(), r);
+  });
+  return cache_->normals;
+}
+
+const TangentFrames& Geometry::tangentFrames() const {
+  std::call_once(cache_->frameOnce, [&] {
+    const auto& N = vertexNormals();
+    const auto& topo = topology();
+    const auto& P = mesh_.positions;
+    auto& F = cache_->frames;
+    F.u.resize(P.size());
+    F.w.resize(P.size());
+    parallelFor(P.size(), [&](std::size_t v) {
+      // u: the first neighbour's direction projected into the tangent plane
+      // (any choice works; this one is deterministic and well conditioned).
+      Vec3 u;
+      const int k0 = topo.vertexNeighborStart[v];
+      if (k0 < topo.vertexNeighborStart[v + 1]) {
+        const Vec3 e = P[topo.vertexNeighbors[k0]] - P[v];
+        u = normalized(e - dot(e, N[v]) * N[v]);
+      }
+      if (squaredNorm(u) == 0) {
+        const Vec3 a = std::abs(N[v].x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+        u = normalized(a - dot(a, N[v]) * N[v]);
+      }
+      F.u[v] = u;
+      F.w[v] = cross(N[v], u);
+    });
+  });
+  return cache_->frames;
+}
+
+const std::vector<std::array<double, 3>>& Geometry::cornerAreas() const {
+  std::call_once(cache_->areaOnce, [&] {
+    const auto& P = mesh_.positions;
+    cache_->cornerAreas.resize(mesh_.faces.size());
+    parallelFor(mesh_.faces.size(), [&](std::size_t f) {
+      cache_->cornerAreas[f] = detail::mixedVoronoiCornerAreas(P[mesh_.faces[f][0]], P[mesh_.faces[f][1]],
+                                                               P[mesh_.faces[f][2]]);
+    });
+    const auto& topo = topology();
+    cache_->vertexAreas.assign(P.size(), 0.0);
+    parallelFor(P.size(), [&](std::size_t v) {
+      double a = 0;
+      for (int k = topo.vertexFaceStart[v]; k < topo.vertexFaceStart[v + 1]; ++k) {
+        const int f = topo.vertexFaces[k];
+        const auto& t = mesh_.faces[f];
+        a += cache_->cornerAreas[f][t[0] == int(v) ? 0 : (t[1] == int(v) ? 1 : 2)];
+      }
+      cache_->vertexAreas[v] = a;
+    });
+  });
+  return cache_->cornerAreas;
+}
+
+const std::vector<double>& Geometry::vertexAreas() const {
+  cornerAreas();
+  return cache_->vertexAreas;
+}
+
+const VertexGradientOperator& Geometry::vertexGradient() const {
+  std::call_once(cache_->gradientOnce, [&] {
+    cache_->gradient = detail::buildVertexGradientOperator(mesh_, topology(), faceNormals(), faceAreas(),
+                                                           vertexNormals(), tangentFrames(), cornerAreas(),
+                                                           vertexAreas());
+  });
+  return cache_->gradient;
+}
+
+namespace {
+void computeBounds(const TriMesh& mesh, const MeshTopology& topo, double& meanEdge, double& radius, Vec3& center) {
+  const auto& P = mesh.positions;
+  if (P.empty()) return;
+  Vec3 lo = P[0], hi = P[0];
+  for (const Vec3& p : P)
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = std::min(lo[i], p[i]);
+      hi[i] = std::max(hi[i], p[i]);
+    }
+  center = 0.5 * (lo + hi);
+  double r2 = 0;
+  for (const Vec3& p : P) r2 = std::max(r2, squaredNorm(p - center));
+  radius = std::sqrt(r2);
+  double sum = 0;
+  for (const auto& e : topo.edgeVertices) sum += norm(P[e[1]] - P[e[0]]);
+  meanEdge = topo.edgeVertices.empty() ? 0 : sum / double(topo.edgeVertices.size());
+}
+}  // namespace
+
+double Geometry::meanEdgeLength() const {
+  std::call_once(cache_->boundsOnce, [&] { computeBounds(mesh_, topology(), cache_->meanEdge, cache_->radius, cache_->center); });
+  return cache_->meanEdge;
+}
+double Geometry::boundingRadius() const {
+  meanEdgeLength();
+  return cache_->radius;
+}
+Vec3 Geometry::boundingCenter() const {
+  meanEdgeLength();
+  return cache_->center;
+}
+double Geometry::defaultSmoothingRadius() const { return 2.0 * meanEdgeLength(); }
+
+}  // namespace photic

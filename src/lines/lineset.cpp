@@ -1,0 +1,42 @@
+#include "photic/core/error.h"
+#include "photic/lines/LineSet.h"
+
+namespace photic {
+
+double polylineLength(const Polyline& line) {
+  const auto& v = line.vertices;
+  double length = 0;
+  for (std::size_t i = 1; i < v.size(); ++i) length += norm(v[i].position - v[i - 1].position);
+  if (line.closed && v.size() > 2) length += norm(v.front().position - v.back().position);
+  return length;
+}
+
+std::size_t LineSet::vertexCount() const {
+  std::size_t n = 0;
+  for (const auto& l : lines) n += l.vertices.size();
+  return n;
+}
+
+double LineSet::totalLength() const {
+  double total = 0;
+  for (const auto& l : lines) total += polylineLength(l);
+  return total;
+}
+
+std::string toString(LineType type) {
+  switch (type) {
+    case LineType::Pel: return "pel";
+    case LineType::Contour: return "contours";
+    case LineType::MeshContour: return "mesh-contours";
+  }
+  return "unknown";
+}
+
+LineType lineTypeFromString(const std::string& s) {
+  if (s == "pel" || s == "pels") return LineType::Pel;
+  if (s == "contours" || s == "contour") return LineType::Contour;
+  if (s == "mesh-contours" || s == "mesh-contour") return LineType::MeshContour;
+  throw ParameterError("unknown line type '" + s + "' (expected pel, contours or mesh-contours)");
+}
+
+}  // namespace photic

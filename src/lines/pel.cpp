@@ -1,0 +1,134 @@
+// Photic Extremum Lines per frame (SPEC 1.1, 1.2, 1.4).
+#include "photic/lines/pel.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+
+#include "photic/geometry/Geometry.h"
+#include "photic/lines/trace.h"
+
+namespace photic {
+
+namespace {
+// Runs body(v) for every v in `rows` (or 0..V when rows is null), in parallel.
+template <class F>
+void forRows(const std::vector<int>* rows, std::size_t V, F&& body) {
+  const std::size_t n = rows ? rows->size() : V;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) body(rows ? (*rows)[i] : int(i));
+  });
+}
+
+void resize(PelFields& F, std::size_t V) {
+  F.f.resize(V);
+  F.g.resize(V);
+  F.wu.resize(V);
+  F.ww.resize(V);
+  F.h.resize(V);
+  F.k.resize(V);
+}
+
+// g = |∇f| and w = ∇f/|∇f| on `rows`.
+void gradientMagnitude(const VertexGradientOperator& op, PelFields& F, const std::vector<int>* rows, std::size_t V,
+                       double minGradient) {
+  forRows(rows, V, [&](int v) {
+    double gu, gw;
+    op.applyAt(F.f.data(), v, gu, gw);
+    const double g = std::sqrt(gu * gu + gw * gw);
+    F.g[v] = g;
+    if (g > minGradient) {
+      F.wu[v] = gu / g;
+      F.ww[v] = gw / g;
+    } else {
+      F.wu[v] = F.ww[v] = 0;  // w undefined: this vertex takes part in no crossing
+    }
+  });
+}
+
+// out = D_w x = ∇x · w on `rows`.
+void directionalDerivative(const VertexGradientOperator& op, const PelFields& F, const std::vector<double>& x,
+                           std::vector<double>& out, const std::vector<int>* rows, std::size_t V) {
+  forRows(rows, V, [&](int v) {
+    double xu, xw;
+    op.applyAt(x.data(), v, xu, xw);
+    out[v] = xu * F.wu[v] + xw * F.ww[v];
+  });
+}
+
+// The chain f → g, w → h → k. rows[d] lists where quantity d is needed
+// (null: everywhere); each step reads its input one ring further out.
+void chain(const Geometry& geometry, PelFields& F, const std::vector<int>* gRows, const std::vector<int>* hRows,
+           const std::vector<int>* kRows, double minGradient) {
+  const auto& op = geometry.vertexGradient();
+  const std::size_t V = geometry.vertexCount();
+  gradientMagnitude(op, F, gRows, V, minGradient);
+  directionalDerivative(op, F, F.g, F.h, hRows, V);
+  directionalDerivative(op, F, F.h, F.k, kRows, V);
+}
+}  // namespace
+
+void pelDerivativeChain(const Geometry& geometry, PelFields& fields, double minGradient) {
+  resize(fields, geometry.vertexCount());
+  chain(geometry, fields, nullptr, nullptr, nullptr, minGradient);
+}
+
+LineSet photicExtremumLines(const Geometry& geometry, const PreparedLights& lights, const Camera& camera,
+                            const PelParameters& params, PelWorkspace* workspace) {
+  PelWorkspace local;
+  PelWorkspace& ws = workspace ? *workspace : local;
+  const std::size_t V = geometry.vertexCount();
+  const auto& P = geometry.mesh().positions;
+  const auto& N = geometry.vertexNormals();
+  const std::size_t nFunctions = 1 + lights.rig.auxiliary.size();
+  ws.fields.resize(nFunctions);
+  for (auto& F : ws.fields) resize(F, V);
+
+  // Main light everywhere (it owns every vertex outside all regions).
+  mainIllumination(camera, lights.rig.main, lights.rig.mainIntensity, P, N, ws.fields[0].f);
+  chain(geometry, ws.fields[0], nullptr, nullptr, nullptr, params.minGradient);
+
+  // Each auxiliary light only where its function is read (SPEC 1.2: one
+  // function per vertex neighbourhood and per edge).
+  for (std::size_t L = 0; L < lights.rig.auxiliary.size(); ++L) {
+    PelFields& F = ws.fields[1 + L];
+    const auto& dom = lights.domain[L];
+    const AuxiliaryLight& light = lights.rig.auxiliary[L];
+    forRows(&dom[4], V, [&](int v) { F.f[v] = auxiliaryIllumination(light, P[v], N[v]); });
+    chain(geometry, F, &dom[3], &dom[2], &dom[1], params.minGradient);
+  }
+
+  // Kept crossings: h changes sign and the interpolated k is negative (a
+  // maximum of |∇f| along w), both ends evaluated with the edge's function.
+  const auto& topo = geometry.topology();
+  const std::size_t E = topo.edgeCount();
+  ws.crossingT.resize(E);
+  ws.crossingG.resize(E);
+  const bool anyAux = nFunctions > 1;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, E, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t e = r.begin(); e < r.end(); ++e) {
+      const int a = topo.edgeVertices[e][0], b = topo.edgeVertices[e][1];
+      const PelFields& F = ws.fields[anyAux ? 1 + edgeRegion(lights, a, b) : 0];
+      float t = -1.f;
+      if (F.g[a] > params.minGradient && F.g[b] > params.minGradient) {
+        t = zeroCrossing(F.h[a], F.h[b]);
+        if (t >= 0 && !((1 - t) * F.k[a] + t * F.k[b] < 0)) t = -1.f;
+      }
+      ws.crossingT[e] = t;
+      ws.crossingG[e] = t >= 0 ? float((1 - t) * F.g[a] + t * F.g[b]) : 0.f;
+    }
+  });
+
+  EdgeCrossings crossings{std::move(ws.crossingT), std::move(ws.crossingG)};
+  LineSet out;
+  out.type = LineType::Pel;
+  out.lines = traceEdgeCrossings(geometry, crossings);
+  ws.crossingT = std::move(crossings.t);
+  ws.crossingG = std::move(crossings.gradientMagnitude);
+  computeStrengths(out.lines);
+  out.threshold = applyThreshold(out.lines, params.threshold);
+  return out;
+}
+
+}  // namespace photic

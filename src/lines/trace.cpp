@@ -50,7 +50,9 @@ struct Tracer {
       visited[e] = 1;
       const auto& ef = topo.edgeFaces[e];
       const int next = (isSegment(ef[0]) && ef[0] != prev) ? ef[0] : ((isSegment(ef[1]) && ef[1] != prev) ? ef[1] : -1);
-      line.vertices.push_back(vertexAt(e, next >= 0 ? next : (prev >= 0 ? prev : ef[0])));
+      const LineVertex lv = vertexAt(e, next >= 0 ? next : (prev >= 0 ? prev : ef[0]));
+      // Crossings at t = 0 on several edges of one vertex coincide: keep one.
+      if (line.vertices.empty() || lv.position != line.vertices.back().position) line.vertices.push_back(lv);
       if (next < 0) break;
       const int o = otherEdge(next, e);
       if (o < 0) break;
@@ -90,6 +92,7 @@ std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCro
   for (std::size_t e = 0; e < E; ++e) {
     if (crossings.t[e] < 0 || tr.visited[e] || tr.degree(int(e)) != 2) continue;
     Polyline l = tr.walk(int(e), topo.edgeFaces[e][1]);
+    if (l.vertices.size() > 1 && l.vertices.front().position == l.vertices.back().position) l.vertices.pop_back();
     if (l.vertices.size() >= 2) lines.push_back(std::move(l));
   }
   return lines;

@@ -18,12 +18,12 @@ struct EdgeCrossings {
   std::vector<float> gradientMagnitude;
 };
 
-// Linear zero crossing of a (value at a) and b (value at b): t = |a|/(|a|+|b|)
-// when a·b < 0, else -1.
+// Linear zero crossing of a (value at a) and b (value at b): t = a/(a-b) when
+// the signs differ, else -1. Zero counts as positive, so a vertex value of
+// exactly 0 (common on symmetric meshes) neither breaks a curve nor doubles it.
 inline float zeroCrossing(double a, double b) {
-  if (!(a * b < 0)) return -1.f;
-  const double aa = a < 0 ? -a : a, bb = b < 0 ? -b : b;
-  return static_cast<float>(aa / (aa + bb));
+  if ((a >= 0) == (b >= 0)) return -1.f;
+  return static_cast<float>(a / (a - b));
 }
 
 // Joins the two kept crossings of every face that has exactly two into a

@@ -1,0 +1,104 @@
+#include <cmath>
+#include <vector>
+
+#include "photic/output/Drawing.h"
+
+namespace photic {
+
+namespace {
+// Depth (working-space units) below which a point counts as behind the eye.
+// Points just in front of it project far outside the image; it is kept small
+// so that nothing a camera actually frames is cut.
+constexpr double kNearDepth = 1e-3;
+
+// Projector does not expose its projection type, so it is read off the
+// mapping: an orthographic projection ignores movement along the viewing
+// axis, a perspective one does not (except for points on the axis itself,
+// hence three probes of which at most one can lie on it).
+bool projectsPerspective(const Projector& projector) {
+  const Vec3 origin{0, 0, 0};
+  const double d0 = projector.depth(origin);
+  // depth() is affine in p, so its differences along the axes give the view axis.
+  const Vec3 f = normalized(Vec3{projector.depth({1, 0, 0}) - d0, projector.depth({0, 1, 0}) - d0,
+                                 projector.depth({0, 0, 1}) - d0});
+  const Vec3 r = normalized(cross(f, std::abs(f.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
+  const Vec3 u = cross(f, r);
+  const Vec3 base = origin + f * (1.0 - d0);  // depth 1
+  for (const Vec3 q : {base, base + r, base + u}) {
+    const Vec2 a = projector.toPixel(q), b = projector.toPixel(q + f);
+    if (norm(a - b) > 1e-6 * (1.0 + norm(a))) return true;
+  }
+  return false;
+}
+
+std::vector<Polyline2D> projectAll(const Polyline& line, const Projector& projector) {
+  Polyline2D out;
+  out.closed = line.closed;
+  out.points.reserve(line.vertices.size());
+  for (const LineVertex& v : line.vertices) out.points.push_back(projector.toPixel(v.position));
+  return {std::move(out)};
+}
+
+// Splits the polyline where it crosses the near plane and keeps the parts in
+// front; each crossing gets an interpolated end point exactly on the plane.
+std::vector<Polyline2D> projectClipped(const Polyline& line, const Projector& projector,
+                                       const std::vector<double>& depth) {
+  const std::size_t n = line.vertices.size();
+  // A closed loop is walked as an open one that returns to its first vertex.
+  const std::size_t steps = line.closed ? n + 1 : n;
+  std::vector<Polyline2D> pieces;
+  Polyline2D current;
+  const auto flush = [&] {
+    if (!current.points.empty()) pieces.push_back(std::move(current));
+    current = Polyline2D{};
+  };
+  for (std::size_t k = 0; k < steps; ++k) {
+    const std::size_t i = k % n;
+    const bool inside = depth[i] >= kNearDepth;
+    if (k > 0) {
+      const std::size_t j = (k - 1) % n;
+      const bool prevInside = depth[j] >= kNearDepth;
+      if (inside != prevInside) {
+        const double t = (kNearDepth - depth[j]) / (depth[i] - depth[j]);
+        const Vec3 a = line.vertices[j].position, b = line.vertices[i].position;
+        current.points.push_back(projector.toPixel(a + (b - a) * t));
+        if (prevInside) flush();
+      }
+    }
+    if (inside) current.points.push_back(projector.toPixel(line.vertices[i].position));
+  }
+  flush();
+  // The walk of a loop starts and ends at vertex 0; if it is visible the first
+  // and last pieces meet there and are one piece.
+  if (line.closed && depth[0] >= kNearDepth && pieces.size() >= 2) {
+    Polyline2D& last = pieces.back();
+    const Polyline2D& first = pieces.front();
+    last.points.insert(last.points.end(), first.points.begin() + 1, first.points.end());
+    pieces.erase(pieces.begin());
+  }
+  return pieces;
+}
+}  // namespace
+
+std::vector<Polyline2D> projectPolylines(const std::vector<Polyline>& lines, const Projector& projector) {
+  const bool perspective = projectsPerspective(projector);
+  std::vector<Polyline2D> result;
+  result.reserve(lines.size());
+  std::vector<double> depth;
+  for (const Polyline& line : lines) {
+    if (line.vertices.empty()) continue;
+    bool cut = false;
+    if (perspective) {
+      depth.clear();
+      for (const LineVertex& v : line.vertices) {
+        depth.push_back(projector.depth(v.position));
+        cut = cut || depth.back() < kNearDepth;
+      }
+    }
+    auto pieces = cut ? projectClipped(line, projector, depth) : projectAll(line, projector);
+    for (auto& p : pieces) result.push_back(std::move(p));
+  }
+  return result;
+}
+
+}  // namespace photic

@@ -1,0 +1,128 @@
+#include <charconv>
+#include <cmath>
+#include <set>
+#include <string>
+#include <string_view>
+
+#include "photic/core/atomic_file.h"
+#include "photic/output/writers.h"
+
+namespace photic {
+
+namespace {
+// Fixed three decimals through std::to_chars: independent of the C/C++
+// locale (no decimal comma) and of stream state, so the bytes are stable.
+void appendNumber(std::string& out, double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 3);
+  std::string_view s(buf, static_cast<std::size_t>(res.ptr - buf));
+  // Tiny negative values round to "-0.000"; print them as the zero they are.
+  if (s == "-0.000") s = "0.000";
+  out.append(s);
+}
+
+std::string number(double v) {
+  std::string s;
+  appendNumber(s, v);
+  return s;
+}
+
+// Text for an attribute value. Control characters other than tab/newline are
+// not allowed in XML 1.0 at all, so they are dropped.
+std::string escapeXml(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      case '\t': out += "&#9;"; break;
+      case '\n': out += "&#10;"; break;
+      case '\r': out += "&#13;"; break;
+      default:
+        if (static_cast<unsigned char>(c) >= 0x20) out += c;
+    }
+  }
+  return out;
+}
+
+// id="layer-<name>" with everything outside [A-Za-z0-9_-] replaced by '-';
+// repeated names get a numeric suffix because ids must be unique.
+std::string layerId(const std::string& name, std::set<std::string>& used) {
+  std::string id = "layer-";
+  for (const char c : name) {
+    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '_' || c == '-';
+    id += keep ? c : '-';
+  }
+  std::string unique = id;
+  for (int k = 2; used.count(unique) != 0; ++k) unique = id + "-" + std::to_string(k);
+  used.insert(unique);
+  return unique;
+}
+
+std::string hexColor(const std::string& color) {
+  // Normalised through parseColor so "#ABC" and "#aabbcc" give the same bytes.
+  const Rgb c = parseColor(color);
+  static const char* digits = "0123456789abcdef";
+  std::string out = "#";
+  for (const double v : {c.r, c.g, c.b}) {
+    const int byte = static_cast<int>(std::lround(v * 255));
+    out += digits[byte / 16];
+    out += digits[byte % 16];
+  }
+  return out;
+}
+
+void appendLayer(std::string& out, const DrawingLayer& layer, std::set<std::string>& usedIds) {
+  const LineStyle& style = layer.style;
+  out += "  <g inkscape:groupmode=\"layer\" inkscape:label=\"" + escapeXml(layer.name) + "\" id=\"" +
+         layerId(layer.name, usedIds) + "\" fill=\"none\" stroke=\"" + hexColor(style.color) +
+         "\" stroke-width=\"" + number(style.width) + "\" stroke-opacity=\"" + number(style.opacity) +
+         "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"";
+  if (style.dashed) {
+    const DashPattern dash = dashPattern(style);
+    out += " stroke-dasharray=\"" + number(dash.on) + " " + number(dash.off) + "\"";
+  }
+  out += ">\n";
+  for (const Polyline2D& line : layer.polylines) {
+    // A single point has no direction to stroke; both writers leave it out.
+    if (line.points.size() < 2) continue;
+    out += line.closed ? "    <polygon points=\"" : "    <polyline points=\"";
+    bool first = true;
+    for (const Vec2& p : line.points) {
+      if (!first) out += ' ';
+      first = false;
+      appendNumber(out, p.x);
+      out += ',';
+      appendNumber(out, p.y);
+    }
+    out += "\"/>\n";
+  }
+  out += "  </g>\n";
+}
+}  // namespace
+
+std::string svgDocument(const Drawing& drawing) {
+  validateDrawing(drawing);
+  const std::string w = std::to_string(drawing.width), h = std::to_string(drawing.height);
+  std::string out;
+  out += "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n";
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" "
+         "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" version=\"1.1\" width=\"" +
+         w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h + "\">\n";
+  std::set<std::string> usedIds;
+  for (const DrawingLayer& layer : drawing.layers) appendLayer(out, layer, usedIds);
+  out += "</svg>\n";
+  return out;
+}
+
+void writeSvg(const Drawing& drawing, const std::string& path) {
+  // Built fully in memory first: a bad drawing throws before any file exists.
+  writeFileAtomically(path, svgDocument(drawing));
+}
+
+}  // namespace photic

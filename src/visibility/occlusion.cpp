@@ -1,0 +1,206 @@
+// OcclusionTester: the object-space visibility query of SPEC 3. A sample is
+// visible when the segment from it toward the viewer meets no triangle of the
+// mesh; Embree answers that with an occlusion ray ("any hit"), which is the
+// cheapest query it has. Embree stays inside this file so that no public
+// header pulls in its API.
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include "photic/core/error.h"
+#include "photic/visibility/visibility.h"
+
+namespace photic {
+
+namespace {
+
+const char* errorName(RTCError code) {
+  switch (code) {
+    case RTC_ERROR_NONE: return "no error";
+    case RTC_ERROR_UNKNOWN: return "unknown error";
+    case RTC_ERROR_INVALID_ARGUMENT: return "invalid argument";
+    case RTC_ERROR_INVALID_OPERATION: return "invalid operation";
+    case RTC_ERROR_OUT_OF_MEMORY: return "out of memory";
+    case RTC_ERROR_UNSUPPORTED_CPU: return "unsupported CPU";
+    case RTC_ERROR_CANCELLED: return "cancelled";
+  }
+  return "unrecognised error";
+}
+
+// A perspective ray ends this fraction of its length short of the eye, so a
+// mesh that passes through the eye point cannot report a hit "at" the viewer.
+constexpr double kEyeEpsilonFraction = 1e-6;
+
+}  // namespace
+
+struct OcclusionTester::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  bool empty = true;
+  // Embree reports details through the callback; the first message is kept for
+  // the exception so the user sees Embree's own words, not only an error code.
+  std::mutex errorMutex;
+  std::string firstError;
+
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+
+  static void onError(void* userPtr, RTCError code, const char* message) {
+    auto* self = static_cast<Impl*>(userPtr);
+    std::lock_guard lock(self->errorMutex);
+    if (self->firstError.empty())
+      self->firstError = std::string(errorName(code)) + (message ? std::string(": ") + message : std::string());
+  }
+
+  // Throws when Embree recorded an error since the last check.
+  void check(const char* what) {
+    RTCError code = rtcGetDeviceError(device);
+    if (code == RTC_ERROR_NONE) return;
+    std::string detail;
+    {
+      std::lock_guard lock(errorMutex);
+      detail = firstError.empty() ? std::string(errorName(code)) : firstError;
+      firstError.clear();
+    }
+    throw std::runtime_error(std::string("visibility: Embree failed to ") + what + " (" + detail + ")");
+  }
+
+  // Fills an Embree ray for the sample p; returns false when the ray is empty
+  // (the offset already reaches the viewer), in which case p is visible.
+  static bool makeRay(Vec3 p, const Camera& camera, double offset, RTCRay& ray) {
+    Vec3 dir = camera.toViewer(p);
+    float tfar = std::numeric_limits<float>::infinity();
+    if (camera.isPerspective()) {
+      double dist = norm(camera.eye - p);
+      double end = dist * (1.0 - kEyeEpsilonFraction);
+      if (!(end > offset)) return false;
+      tfar = static_cast<float>(end);
+    }
+    ray.org_x = static_cast<float>(p.x);
+    ray.org_y = static_cast<float>(p.y);
+    ray.org_z = static_cast<float>(p.z);
+    ray.dir_x = static_cast<float>(dir.x);
+    ray.dir_y = static_cast<float>(dir.y);
+    ray.dir_z = static_cast<float>(dir.z);
+    ray.tnear = static_cast<float>(std::max(0.0, offset));
+    ray.tfar = tfar;
+    ray.time = 0.f;
+    ray.mask = 0xFFFFFFFFu;
+    ray.id = 0;
+    ray.flags = 0;
+    return true;
+  }
+};
+
+OcclusionTester::OcclusionTester(const TriMesh& mesh) : impl_(std::make_unique<Impl>()) {
+  // Validate before handing memory to Embree: it does not check indices, and a
+  // bad one would read outside the vertex buffer instead of failing cleanly.
+  const auto nv = static_cast<std::int64_t>(mesh.positions.size());
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+    if (!isFinite(mesh.positions[v]))
+      throw InputError("visibility: mesh vertex " + std::to_string(v) + " has a non-finite coordinate");
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+    for (int i : mesh.faces[f])
+      if (i < 0 || i >= nv)
+        throw InputError("visibility: mesh face " + std::to_string(f) + " refers to vertex " + std::to_string(i) +
+                         " of " + std::to_string(nv));
+
+  // An empty configuration keeps Embree on the process-wide TBB scheduler: in
+  // Embree's TBB build a "threads=N" setting installs a tbb::global_control
+  // that would silently change the parallelism of the whole application.
+  impl_->device = rtcNewDevice("");
+  if (!impl_->device)
+    throw std::runtime_error(std::string("visibility: cannot create the Embree device (") +
+                             errorName(rtcGetDeviceError(nullptr)) + ")");
+  rtcSetDeviceErrorFunction(impl_->device, &Impl::onError, impl_.get());
+
+  impl_->scene = rtcNewScene(impl_->device);
+  impl_->check("create a scene");
+  // Robust traversal does not miss hits on shared edges and vertices, where a
+  // leak would make a hidden sample visible through the gap between two
+  // triangles; measured on a 280K-face sphere it costs about 18 % per ray
+  // (9.0 against 7.5 ms for 30K rays on one core), a price worth paying
+  // against stray visible specks. High-quality build: the BVH is built once
+  // per mesh and queried every frame, so query speed matters more than build
+  // time (about 0.1 s for 280K faces).
+  rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
+
+  impl_->empty = mesh.faces.empty() || mesh.positions.empty();
+  if (!impl_->empty) {
+    RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    impl_->check("create a triangle geometry");
+    // Embree may read 16 bytes from the last vertex: the buffer it allocates
+    // itself is padded for that.
+    auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                           3 * sizeof(float), mesh.positions.size()));
+    auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                              3 * sizeof(unsigned), mesh.faces.size()));
+    if (!vb || !ib) {
+      rtcReleaseGeometry(geom);
+      impl_->check("allocate the mesh buffers");
+      throw std::runtime_error("visibility: Embree failed to allocate the mesh buffers");
+    }
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+      vb[3 * v + 0] = static_cast<float>(mesh.positions[v].x);
+      vb[3 * v + 1] = static_cast<float>(mesh.positions[v].y);
+      vb[3 * v + 2] = static_cast<float>(mesh.positions[v].z);
+    }
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+      for (int k = 0; k < 3; ++k) ib[3 * f + k] = static_cast<unsigned>(mesh.faces[f][k]);
+    rtcCommitGeometry(geom);
+    rtcAttachGeometry(impl_->scene, geom);
+    rtcReleaseGeometry(geom);
+    impl_->check("set up the mesh geometry");
+  }
+  rtcCommitScene(impl_->scene);
+  impl_->check("build the ray-casting structure");
+}
+
+OcclusionTester::~OcclusionTester() = default;
+
+bool OcclusionTester::visible(Vec3 p, const Camera& camera, double offset) const {
+  if (impl_->empty) return true;
+  RTCRay ray;
+  if (!Impl::makeRay(p, camera, offset, ray)) return true;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcOccluded1(impl_->scene, &context, &ray);
+  // Embree marks an occluded ray by setting tfar to -infinity.
+  return !(ray.tfar < 0.f);
+}
+
+void OcclusionTester::visible(std::span<const Vec3> points, const Camera& camera, double offset,
+                              std::span<std::uint8_t> result) const {
+  if (result.size() < points.size())
+    throw std::invalid_argument("OcclusionTester::visible: result span shorter than points");
+  if (impl_->empty) {
+    std::fill_n(result.begin(), points.size(), std::uint8_t{1});
+    return;
+  }
+  // One occlusion ray per sample. Measured on a 280K-face sphere with 30K
+  // samples on one core, Embree's 16-wide packets (rtcOccluded16, coherent
+  // flag) were no faster than single rays (about 0.3 us each) and its stream
+  // query (rtcOccluded1M) was several times slower, so samples are not grouped.
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    RTCRay ray;
+    if (!Impl::makeRay(points[i], camera, offset, ray)) {
+      result[i] = 1;
+      continue;
+    }
+    rtcOccluded1(impl_->scene, &context, &ray);
+    result[i] = static_cast<std::uint8_t>(!(ray.tfar < 0.f));
+  }
+}
+
+}  // namespace photic

@@ -1,0 +1,186 @@
+// splitByVisibility: SPEC 3 asks visibility per line sample along the 3D
+// polyline, with polylines split where it changes, so that the result holds
+// for vector output at any resolution. Each vertex is tested with an
+// occlusion ray; inside a segment whose ends disagree, bisection places the
+// change, and both pieces share the interpolated split vertex.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "photic/core/error.h"
+#include "photic/visibility/visibility.h"
+
+namespace photic {
+
+namespace {
+
+struct Pieces {
+  std::vector<Polyline> visible;
+  std::vector<Polyline> hidden;
+};
+
+// The split vertex at parameter t on the segment a→b. The normal is
+// renormalised because a chord of unit vectors is shorter than one. The face
+// is a's: a LineVertex carries the face of its following segment, and the
+// whole segment a→b, split point included, lies on that face.
+LineVertex interpolate(const LineVertex& a, const LineVertex& b, double t) {
+  LineVertex v;
+  v.position = a.position + (b.position - a.position) * t;
+  Vec3 n = normalized(a.normal + (b.normal - a.normal) * t);
+  v.normal = squaredNorm(n) > 0 ? n : (t < 0.5 ? a.normal : b.normal);
+  v.gradientMagnitude = a.gradientMagnitude + (b.gradientMagnitude - a.gradientMagnitude) * t;
+  v.face = a.face;
+  return v;
+}
+
+class LineSplitter {
+ public:
+  LineSplitter(const OcclusionTester& tester, const Camera& camera, double offset, int steps)
+      : tester_(tester), camera_(camera), offset_(offset), steps_(steps) {}
+
+  void split(const Polyline& line, Pieces& out) {
+    const auto& v = line.vertices;
+    const std::size_t n = v.size();
+    if (n < 2) return;  // SPEC 3 pieces are polylines: one vertex draws nothing
+
+    positions_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) positions_[i] = v[i].position;
+    vis_.resize(n);
+    tester_.visible(positions_, camera_, offset_, vis_);
+
+    const std::size_t segments = line.closed ? n : n - 1;
+    std::size_t firstChange = segments;
+    for (std::size_t i = 0; i < segments; ++i)
+      if (vis_[i] != vis_[(i + 1) % n]) {
+        firstChange = i;
+        break;
+      }
+    if (firstChange == segments) {
+      // One visibility along the whole line: it is kept as it is, and a loop
+      // stays closed.
+      (vis_[0] ? out.visible : out.hidden).push_back(line);
+      return;
+    }
+
+    Polyline piece;
+    piece.strength = line.strength;
+    auto emit = [&](bool visible) {
+      if (piece.vertices.size() >= 2) (visible ? out.visible : out.hidden).push_back(piece);
+      piece.vertices.clear();
+    };
+
+    if (!line.closed) {
+      piece.vertices.push_back(v[0]);
+      for (std::size_t i = 0; i + 1 < n; ++i) {
+        if (vis_[i] != vis_[i + 1]) {
+          LineVertex s = splitVertex(v[i], v[i + 1], vis_[i] != 0);
+          piece.vertices.push_back(s);
+          emit(vis_[i] != 0);
+          piece.vertices.push_back(s);
+        }
+        piece.vertices.push_back(v[i + 1]);
+      }
+      emit(vis_[n - 1] != 0);
+      return;
+    }
+
+    // A loop is rotated to begin at its first visibility change, so every
+    // piece is bounded by changes and the last piece ends where the first
+    // began; walking all n segments from there returns to that split vertex.
+    const std::size_t k = firstChange;
+    const LineVertex start = splitVertex(v[k], v[(k + 1) % n], vis_[k] != 0);
+    piece.vertices.push_back(start);
+    for (std::size_t j = 1; j <= n; ++j) {
+      const std::size_t i = (k + j) % n;
+      const std::size_t next = (i + 1) % n;
+      piece.vertices.push_back(v[i]);
+      if (vis_[i] != vis_[next]) {
+        LineVertex s = i == k ? start : splitVertex(v[i], v[next], vis_[i] != 0);
+        piece.vertices.push_back(s);
+        emit(vis_[i] != 0);
+        if (i != k) piece.vertices.push_back(s);
+      }
+    }
+  }
+
+ private:
+  // Bisection on a→b where a has visibility `visibleA` and b the other: each
+  // step halves the interval that holds the change, and the split is the
+  // middle of the last interval, so its error is at most |ab| / 2^(steps+1).
+  LineVertex splitVertex(const LineVertex& a, const LineVertex& b, bool visibleA) const {
+    double lo = 0, hi = 1;
+    for (int s = 0; s < steps_; ++s) {
+      double mid = 0.5 * (lo + hi);
+      Vec3 p = a.position + (b.position - a.position) * mid;
+      if (tester_.visible(p, camera_, offset_) == visibleA)
+        lo = mid;
+      else
+        hi = mid;
+    }
+    return interpolate(a, b, 0.5 * (lo + hi));
+  }
+
+  const OcclusionTester& tester_;
+  const Camera& camera_;
+  double offset_;
+  int steps_;
+  std::vector<Vec3> positions_;
+  std::vector<std::uint8_t> vis_;
+};
+
+void validate(double meanEdgeLength, const VisibilityParameters& params) {
+  if (!std::isfinite(meanEdgeLength) || meanEdgeLength < 0)
+    throw ParameterError("visibility: mean edge length must be finite and >= 0, got " +
+                         std::to_string(meanEdgeLength));
+  if (!std::isfinite(params.offset) || params.offset < 0)
+    throw ParameterError("visibility: offset must be finite and >= 0, got " + std::to_string(params.offset));
+  if (!std::isfinite(params.contourOffset) || params.contourOffset < 0)
+    throw ParameterError("visibility: contour offset must be finite and >= 0, got " +
+                         std::to_string(params.contourOffset));
+  if (params.refinementSteps < 0 || params.refinementSteps > 60)
+    throw ParameterError("visibility: refinement steps must be in [0, 60], got " +
+                         std::to_string(params.refinementSteps));
+}
+
+}  // namespace
+
+VisibleLines splitByVisibility(const LineSet& lines, const OcclusionTester& tester, const Camera& camera,
+                               double meanEdgeLength, const VisibilityParameters& params) {
+  validate(meanEdgeLength, params);
+  // Contours lie exactly on the visibility boundary (SPEC 3), where a ray
+  // toward the viewer grazes the surface; they get the larger offset.
+  const bool onBoundary = lines.type == LineType::Contour || lines.type == LineType::MeshContour;
+  const double offset = (onBoundary ? params.contourOffset : params.offset) * meanEdgeLength;
+
+  // Each polyline is split independently into its own slot, and the slots are
+  // joined in polyline order afterwards: the output does not depend on how
+  // TBB distributes the work.
+  std::vector<Pieces> perLine(lines.lines.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, lines.lines.size(), 8),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      LineSplitter splitter(tester, camera, offset, params.refinementSteps);
+                      for (std::size_t i = range.begin(); i != range.end(); ++i)
+                        splitter.split(lines.lines[i], perLine[i]);
+                    });
+
+  VisibleLines result;
+  result.type = lines.type;
+  std::size_t nv = 0, nh = 0;
+  for (const auto& p : perLine) {
+    nv += p.visible.size();
+    nh += p.hidden.size();
+  }
+  result.visible.reserve(nv);
+  result.hidden.reserve(nh);
+  for (auto& p : perLine) {
+    for (auto& l : p.visible) result.visible.push_back(std::move(l));
+    for (auto& l : p.hidden) result.hidden.push_back(std::move(l));
+  }
+  return result;
+}
+
+}  // namespace photic

@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <mutex>
 
@@ -12,9 +13,23 @@
 
 namespace photic {
 
+// A cache slot computed at most once. The atomic flag is the fast path: every
+// per-frame accessor call costs one acquire load, not a call_once.
+struct Once {
+  std::once_flag flag;
+  std::atomic<bool> done{false};
+  template <class F>
+  void operator()(F&& compute) {
+    if (done.load(std::memory_order_acquire)) return;
+    std::call_once(flag, [&] {
+      compute();
+      done.store(true, std::memory_order_release);
+    });
+  }
+};
+
 struct Geometry::Cache {
-  std::once_flag topologyOnce, faceOnce, rawNormalOnce, normalOnce, frameOnce, areaOnce, gradientOnce,
-      boundsOnce;
+  Once topologyOnce, faceOnce, rawNormalOnce, normalOnce, frameOnce, areaOnce, gradientOnce, boundsOnce;
   MeshTopology topology;
   std::vector<Vec3> faceNormals;
   std::vector<double> faceAreas;
@@ -32,7 +47,7 @@ Geometry::Geometry(TriMesh mesh, GeometryOptions options)
 Geometry::~Geometry() = default;
 
 const MeshTopology& Geometry::topology() const {
-  std::call_once(cache_->topologyOnce, [&] { cache_->topology = detail::buildTopology(mesh_); });
+  cache_->topologyOnce([&] { cache_->topology = detail::buildTopology(mesh_); });
   return cache_->topology;
 }
 
@@ -46,7 +61,7 @@ void parallelFor(std::size_t n, F&& body) {
 }  // namespace
 
 const std::vector<Vec3>& Geometry::faceNormals() const {
-  std::call_once(cache_->faceOnce, [&] {
+  cache_->faceOnce([&] {
     const auto& P = mesh_.positions;
     cache_->faceNormals.resize(mesh_.faces.size());
     cache_->faceAreas.resize(mesh_.faces.size());
@@ -67,7 +82,7 @@ const std::vector<double>& Geometry::faceAreas() const {
 }
 
 const std::vector<Vec3>& Geometry::rawVertexNormals() const {
-  std::call_once(cache_->rawNormalOnce, [&] {
+  cache_->rawNormalOnce([&] {
     const auto& topo = topology();
     const auto& P = mesh_.positions;
     auto& N = cache_->rawNormals;
@@ -91,7 +106,7 @@ const std::vector<Vec3>& Geometry::rawVertexNormals() const {
 
 const std::vector<Vec3>& Geometry::vertexNormals() const {
   if (!options_.smoothNormals) return rawVertexNormals();
-  std::call_once(cache_->normalOnce, [&] {
+  cache_->normalOnce([&] {
     const double r = options_.smoothingRadius > 0 ? options_.smoothingRadius : defaultSmoothingRadius();
     cache_->normals = detail::bilateralSmoothNormals(mesh_, topology(), rawVertexNormals(), r);
   });
@@ -99,7 +114,7 @@ const std::vector<Vec3>& Geometry::vertexNormals() const {
 }
 
 const TangentFrames& Geometry::tangentFrames() const {
-  std::call_once(cache_->frameOnce, [&] {
+  cache_->frameOnce([&] {
     const auto& N = vertexNormals();
     const auto& topo = topology();
     const auto& P = mesh_.positions;
@@ -127,7 +142,7 @@ const TangentFrames& Geometry::tangentFrames() const {
 }
 
 const std::vector<std::array<double, 3>>& Geometry::cornerAreas() const {
-  std::call_once(cache_->areaOnce, [&] {
+  cache_->areaOnce([&] {
     const auto& P = mesh_.positions;
     cache_->cornerAreas.resize(mesh_.faces.size());
     parallelFor(mesh_.faces.size(), [&](std::size_t f) {
@@ -155,7 +170,7 @@ const std::vector<double>& Geometry::vertexAreas() const {
 }
 
 const VertexGradientOperator& Geometry::vertexGradient() const {
-  std::call_once(cache_->gradientOnce, [&] {
+  cache_->gradientOnce([&] {
     cache_->gradient = detail::buildVertexGradientOperator(mesh_, topology(), faceNormals(), faceAreas(),
                                                            vertexNormals(), tangentFrames(), cornerAreas(),
                                                            vertexAreas());
@@ -184,7 +199,7 @@ void computeBounds(const TriMesh& mesh, const MeshTopology& topo, double& meanEd
 }  // namespace
 
 double Geometry::meanEdgeLength() const {
-  std::call_once(cache_->boundsOnce, [&] { computeBounds(mesh_, topology(), cache_->meanEdge, cache_->radius, cache_->center); });
+  cache_->boundsOnce([&] { computeBounds(mesh_, topology(), cache_->meanEdge, cache_->radius, cache_->center); });
   return cache_->meanEdge;
 }
 double Geometry::boundingRadius() const {

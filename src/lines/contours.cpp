@@ -31,7 +31,6 @@ LineSet smoothContours(const Geometry& geometry, const Camera& camera) {
   LineSet out;
   out.type = LineType::Contour;
   out.lines = traceEdgeCrossings(geometry, x);
-  computeStrengths(out.lines);
   return out;
 }
 

@@ -123,11 +123,9 @@ LineSet photicExtremumLines(const Geometry& geometry, const PreparedLights& ligh
   EdgeCrossings crossings{std::move(ws.crossingT), std::move(ws.crossingG)};
   LineSet out;
   out.type = LineType::Pel;
-  out.lines = traceEdgeCrossings(geometry, crossings);
+  out.lines = traceEdgeCrossings(geometry, crossings, &params.threshold, &out.threshold);
   ws.crossingT = std::move(crossings.t);
   ws.crossingG = std::move(crossings.gradientMagnitude);
-  computeStrengths(out.lines);
-  out.threshold = applyThreshold(out.lines, params.threshold);
   return out;
 }
 

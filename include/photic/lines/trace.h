@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "photic/lines/LineSet.h"
+#include "photic/lines/strength.h"
 
 namespace photic {
 
@@ -30,7 +31,11 @@ inline float zeroCrossing(double a, double b) {
 // segment and chains segments through shared edges into polylines: open
 // curves end where a face has a single kept crossing or at the boundary;
 // everything else becomes closed loops. Deterministic: the result depends only
-// on the inputs, never on thread count. Strength is left 0 (see strength.h).
-std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCrossings& crossings);
+// on the inputs, never on thread count. Every polyline's strength is set
+// (strength.h); with a threshold, lines below it are dropped before they are
+// built and the absolute value applied is stored in *appliedThreshold.
+std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCrossings& crossings,
+                                         const StrengthThreshold* threshold = nullptr,
+                                         double* appliedThreshold = nullptr);
 
 }  // namespace photic

@@ -1,0 +1,190 @@
+// photic-bench: per-frame and precompute timings on the bundled models.
+// Run from the repository root with no arguments (models from assets/meshes;
+// bunny_s1 / bunny_s2 are made once by Loop subdivision and cached as binary
+// PLY in the system temporary folder, so their precompute includes a real load).
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include "photic/geometry/Geometry.h"
+#include "photic/lines/contours.h"
+#include "photic/lines/pel.h"
+#include "photic/mesh/load.h"
+#include "photic/mesh/subdivide.h"
+#include "photic/visibility/visibility.h"
+
+namespace fs = std::filesystem;
+using namespace photic;
+
+namespace {
+
+fs::path findAsset(const std::string& name) {
+  for (const fs::path dir : {"assets/meshes", "tests/data", "../assets/meshes", "../../assets/meshes"})
+    if (fs::exists(dir / name)) return dir / name;
+  throw std::runtime_error("cannot find " + name + " (run photic-bench from the repository root)");
+}
+
+void writeBinaryPly(const TriMesh& m, const fs::path& path) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << "ply\nformat binary_little_endian 1.0\nelement vertex " << m.positions.size()
+        << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << m.faces.size()
+        << "\nproperty list uchar int vertex_indices\nend_header\n";
+    for (const Vec3& p : m.positions) {
+      const float xyz[3] = {float(p.x), float(p.y), float(p.z)};
+      out.write(reinterpret_cast<const char*>(xyz), sizeof xyz);
+    }
+    for (const auto& f : m.faces) {
+      const unsigned char n = 3;
+      out.write(reinterpret_cast<const char*>(&n), 1);
+      out.write(reinterpret_cast<const char*>(f.data()), 3 * sizeof(int));
+    }
+  }
+  fs::rename(tmp, path);
+}
+
+// The mesh file of a benchmark model.
+fs::path modelPath(const std::string& model) {
+  if (model == "bunny") return findAsset("bunny.obj");
+  if (model == "nefertiti") return findAsset("nefertiti.obj");
+  const int rounds = model == "bunny_s1" ? 1 : 2;
+  const fs::path dir = fs::temp_directory_path() / "photic-bench";
+  fs::create_directories(dir);
+  const fs::path path = dir / (model + ".ply");
+  if (!fs::exists(path)) {
+    MeshLoadOptions raw;
+    raw.normalize = false;
+    writeBinaryPly(loopSubdivide(loadMesh(findAsset("bunny.obj").string(), raw).mesh, rounds), path);
+  }
+  return path;
+}
+
+// Everything computed once per mesh, as the application does.
+void precompute(const Geometry& g) {
+  g.topology();
+  g.vertexNormals();
+  g.tangentFrames();
+  g.vertexAreas();
+  g.vertexGradient();
+  g.meanEdgeLength();
+}
+
+struct Model {
+  std::unique_ptr<Geometry> geometry;
+  std::unique_ptr<OcclusionTester> occlusion;
+  PreparedLights lights;
+};
+
+Model& model(const std::string& name) {
+  static std::map<std::string, Model> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second;
+  Model m;
+  m.geometry = std::make_unique<Geometry>(loadMesh(modelPath(name).string()).mesh);
+  precompute(*m.geometry);
+  m.occlusion = std::make_unique<OcclusionTester>(m.geometry->mesh());
+  m.lights = prepareLights(*m.geometry, LightRig{});
+  return cache.emplace(name, std::move(m)).first->second;
+}
+
+Camera view(int frame, const Geometry& g) {
+  // A new view each frame: the camera orbits by one degree per frame.
+  return orbitCamera(g.boundingCenter(), 20.0 + frame % 360, 15.0, framingDistance(g.boundingRadius(), 30.0));
+}
+
+PelParameters benchParameters() {
+  PelParameters p;
+  p.threshold = parseStrengthThreshold("p50");
+  return p;
+}
+
+double peakRssMiB() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;
+}
+
+void BM_precompute(benchmark::State& state, std::string name) {
+  const std::string path = modelPath(name).string();
+  for (auto _ : state) {
+    Geometry g(loadMesh(path).mesh);
+    precompute(g);
+    benchmark::DoNotOptimize(g.vertexGradient().coefficient.data());
+  }
+  state.counters["peak_rss_MiB"] = peakRssMiB();
+}
+
+void BM_pel_frame(benchmark::State& state, std::string name) {
+  Model& m = model(name);
+  PelWorkspace ws;
+  const PelParameters params = benchParameters();
+  int frame = 0;
+  std::size_t vertices = 0;
+  for (auto _ : state) {
+    const LineSet lines = photicExtremumLines(*m.geometry, m.lights, view(frame++, *m.geometry), params, &ws);
+    vertices = lines.vertexCount();
+    benchmark::DoNotOptimize(lines.lines.data());
+  }
+  state.counters["faces"] = double(m.geometry->faceCount());
+  state.counters["line_vertices"] = double(vertices);
+}
+
+void BM_visibility(benchmark::State& state, std::string name) {
+  Model& m = model(name);
+  const Camera cam = view(0, *m.geometry);
+  const LineSet lines = photicExtremumLines(*m.geometry, m.lights, cam, benchParameters());
+  for (auto _ : state) {
+    const VisibleLines v = splitByVisibility(lines, *m.occlusion, cam, m.geometry->meanEdgeLength());
+    benchmark::DoNotOptimize(v.visible.data());
+  }
+  state.counters["line_vertices"] = double(lines.vertexCount());
+}
+
+void BM_contours_frame(benchmark::State& state, std::string name) {
+  Model& m = model(name);
+  int frame = 0;
+  for (auto _ : state) {
+    const LineSet c = smoothContours(*m.geometry, view(frame++, *m.geometry));
+    benchmark::DoNotOptimize(c.lines.data());
+  }
+}
+
+void BM_occlusion_build(benchmark::State& state, std::string name) {
+  Model& m = model(name);
+  for (auto _ : state) {
+    OcclusionTester t(m.geometry->mesh());
+    benchmark::DoNotOptimize(&t);
+  }
+}
+
+const char* kModels[] = {"bunny", "nefertiti", "bunny_s1", "bunny_s2"};
+
+int registerAll() {
+  for (const char* name : kModels) {
+    benchmark::RegisterBenchmark((std::string("pel_frame/") + name).c_str(), BM_pel_frame, std::string(name))
+        ->Unit(benchmark::kMillisecond)->MinTime(0.5)->Repetitions(5)->ReportAggregatesOnly(true);
+    benchmark::RegisterBenchmark((std::string("visibility/") + name).c_str(), BM_visibility, std::string(name))
+        ->Unit(benchmark::kMillisecond)->MinTime(0.5)->Repetitions(5)->ReportAggregatesOnly(true);
+    benchmark::RegisterBenchmark((std::string("contours_frame/") + name).c_str(), BM_contours_frame,
+                                 std::string(name))
+        ->Unit(benchmark::kMillisecond)->MinTime(0.3)->Repetitions(5)->ReportAggregatesOnly(true);
+    benchmark::RegisterBenchmark((std::string("occlusion_build/") + name).c_str(), BM_occlusion_build,
+                                 std::string(name))
+        ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+    benchmark::RegisterBenchmark((std::string("precompute/") + name).c_str(), BM_precompute, std::string(name))
+        ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);
+  }
+  return 0;
+}
+const int registered = registerAll();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,6 +1,7 @@
 // Reading meshes from disk (OBJ, OFF, PLY ascii/binary, STL, OM through OpenMesh)
 // and cleaning them into a TriMesh fit for differential geometry.
 #pragma once
+#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -49,6 +50,10 @@ struct LoadedMesh {
 struct PolygonSoup {
   std::vector<Vec3> positions;
   std::vector<std::vector<int>> polygons;
+  // Triangles may also be given here, which needs no allocation per face (the
+  // loader fills it for triangle-only files). Faces are numbered, and kept in
+  // order, as `polygons` followed by `triangles`.
+  std::vector<std::array<int, 3>> triangles;
 };
 
 // Throws InputError("<path>: <problem>") for a missing file, a directory, an

@@ -1,0 +1,428 @@
+// photic-render: the command-line shell of the pipeline. Reads a mesh or a
+// scene file, applies the flags on top, renders and writes SVG/PNG outputs.
+// Exit codes: 0 success, 1 bad input (files), 2 bad usage (flags).
+// CLI11 lives only in this translation unit (its header is slow to compile).
+#include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "photic/core/error.h"
+#include "photic/output/writers.h"
+#include "photic/scene/pipeline.h"
+#include "photic/scene/scene_io.h"
+
+namespace fs = std::filesystem;
+using namespace photic;
+
+namespace {
+
+constexpr const char* kProgram = "photic-render";
+
+// A flag value that cannot be used: exit code 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string oneLine(std::string s) {
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  std::replace(s.begin(), s.end(), '\r', ' ');
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(s);
+  while (std::getline(in, part, sep)) parts.push_back(part);
+  if (!s.empty() && s.back() == sep) parts.emplace_back();
+  return parts;
+}
+
+double number(const std::string& text, const std::string& flag) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(begin, &end);
+  if (text.empty() || end != begin + text.size() || !std::isfinite(v))
+    throw UsageError(flag + ": '" + text + "' is not a finite number");
+  return v;
+}
+
+std::vector<double> numbers(const std::string& text, const std::string& flag, std::size_t minCount,
+                            std::size_t maxCount, const char* form) {
+  const auto parts = split(text, ',');
+  if (parts.size() < minCount || parts.size() > maxCount)
+    throw UsageError(flag + ": expected " + form + " (got '" + text + "')");
+  std::vector<double> v;
+  for (const auto& p : parts) v.push_back(number(p, flag));
+  return v;
+}
+
+Vec3 vec3(const std::string& text, const std::string& flag) {
+  const auto v = numbers(text, flag, 3, 3, "X,Y,Z");
+  return {v[0], v[1], v[2]};
+}
+
+std::pair<int, int> imageSize(const std::string& text) {
+  const auto x = lower(text).find('x');
+  auto whole = [&](const std::string& s) {
+    if (s.empty() || s.size() > 6 || !std::all_of(s.begin(), s.end(), ::isdigit))
+      throw UsageError("--size: expected WIDTHxHEIGHT in pixels, e.g. 1024x768 (got '" + text + "')");
+    return std::stoi(s);
+  };
+  if (x == std::string::npos)
+    throw UsageError("--size: expected WIDTHxHEIGHT in pixels, e.g. 1024x768 (got '" + text + "')");
+  const int w = whole(text.substr(0, x)), h = whole(text.substr(x + 1));
+  if (w < 1 || h < 1) throw UsageError("--size: width and height must be >= 1 (got '" + text + "')");
+  if (w > 32768 || h > 32768) throw UsageError("--size: width and height must be <= 32768 (got '" + text + "')");
+  return {w, h};
+}
+
+// --light 'spot pos=0.5,1,2 region=0.1,0.2,0,0.3 intensity=1.2 atten=1,0,0 cutoff=40'
+SceneLight parseLight(const std::string& spec) {
+  const std::string flag = "--light '" + spec + "'";
+  std::istringstream in(spec);
+  std::vector<std::string> tokens;
+  for (std::string t; in >> t;) tokens.push_back(t);
+  if (tokens.empty()) throw UsageError("--light: empty light specification");
+  SceneLight light;
+  std::size_t first = 0;
+  if (tokens[0].find('=') == std::string::npos) {
+    try {
+      light.type = auxiliaryLightTypeFromString(tokens[0]);
+    } catch (const std::exception& e) {
+      throw UsageError(flag + ": " + e.what());
+    }
+    first = 1;
+  }
+  bool hasPos = false, hasDir = false, hasRegion = false;
+  std::vector<std::string> seen;
+  for (std::size_t i = first; i < tokens.size(); ++i) {
+    const auto eq = tokens[i].find('=');
+    if (eq == std::string::npos) throw UsageError(flag + ": expected key=value, got '" + tokens[i] + "'");
+    const std::string key = tokens[i].substr(0, eq), value = tokens[i].substr(eq + 1);
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      throw UsageError(flag + ": '" + key + "' given twice");
+    seen.push_back(key);
+    const std::string where = flag + " " + key;
+    if (key == "pos" || key == "position") {
+      light.position = vec3(value, where);
+      hasPos = true;
+    } else if (key == "dir" || key == "direction") {
+      light.direction = vec3(value, where);
+      hasDir = true;
+    } else if (key == "region") {
+      const auto v = numbers(value, where, 4, 4, "CX,CY,CZ,RADIUS");
+      if (!(v[3] > 0)) throw UsageError(where + ": the radius must be > 0");
+      light.region = SphereRegion{{v[0], v[1], v[2]}, v[3]};
+      hasRegion = true;
+    } else if (key == "vertices") {
+      VertexRegion ids;
+      for (double d : numbers(value, where, 1, 100000000, "I,J,K,..."))
+        if (d < 0 || d != std::floor(d) || d > 2e9) throw UsageError(where + ": vertex indices must be integers >= 0");
+        else ids.push_back(static_cast<int>(d));
+      light.region = std::move(ids);
+      hasRegion = true;
+    } else if (key == "intensity") {
+      light.intensity = number(value, where);
+    } else if (key == "atten" || key == "attenuation") {
+      const auto v = numbers(value, where, 3, 3, "KC,KL,KQ");
+      light.kc = v[0], light.kl = v[1], light.kq = v[2];
+    } else if (key == "cutoff") {
+      light.cutoffDegrees = number(value, where);
+    } else {
+      throw UsageError(flag + ": unknown key '" + key +
+                       "' (expected pos, dir, region, vertices, intensity, atten, cutoff)");
+    }
+  }
+  if (!hasRegion) throw UsageError(flag + ": region=CX,CY,CZ,RADIUS is required");
+  if (light.type == AuxiliaryLight::Type::Directional && !hasDir)
+    throw UsageError(flag + ": a directional light needs dir=X,Y,Z");
+  if (light.type != AuxiliaryLight::Type::Directional && !hasPos)
+    throw UsageError(flag + ": a " + toString(light.type) + " light needs pos=X,Y,Z");
+  return light;
+}
+
+const char* kFooter = R"(
+INPUT is a mesh (.obj .off .ply .stl .om) or a scene file (.json); the flags
+override the scene's values. The format of each -o comes from its extension
+(.svg or .png); -o may be given several times.
+
+--light SPEC adds an auxiliary light (the flag may repeat; any --light replaces
+the scene's auxiliary lights). SPEC is a type followed by key=value pairs,
+separated by spaces, coordinates in the model's own units:
+  'spot pos=0.5,1,2 region=0.1,0.2,0,0.3 intensity=1.2 atten=1,0,0 cutoff=40'
+  'point pos=X,Y,Z region=CX,CY,CZ,R'
+  'directional dir=X,Y,Z region=CX,CY,CZ,R'
+  region=CX,CY,CZ,R   the vertices inside this sphere (required; or
+                      vertices=I,J,... for explicit vertex indices)
+  pos=X,Y,Z           light position (spot, point)
+  dir=X,Y,Z           spot axis (default: toward the region) or the
+                      direction a directional light travels
+  intensity=K         default 1
+  atten=KC,KL,KQ      1/(KC + KL d + KQ d^2), d in units of the bounding
+                      radius; default 1,0,0
+  cutoff=DEGREES      spot half-angle; default 0 = just cover the region
+
+Exit codes: 0 success, 1 bad input file, 2 bad usage. See docs/cli.md.)";
+
+struct Flags {
+  std::string input;
+  std::vector<std::string> outputs;
+  std::string size, view, eye, target, up, fov, ortho, lines, pelThreshold, smooth, background, stats, saveScene;
+  std::vector<std::string> lights;
+  bool hidden = false, rejectNonManifold = false;
+  int threads = 0;
+};
+
+void applyFlags(const Flags& f, CLI::App& app, Scene& scene) {
+  auto given = [&](const char* name) { return app.count(name) > 0; };
+  if (given("--size")) std::tie(scene.output.width, scene.output.height) = imageSize(f.size);
+  if (given("--view")) {
+    const auto v = numbers(f.view, "--view", 2, 3, "AZIMUTH,ELEVATION[,DISTANCE]");
+    OrbitView o;
+    if (const auto* old = std::get_if<OrbitView>(&scene.camera.view)) o = *old;
+    o.azimuthDegrees = v[0];
+    o.elevationDegrees = v[1];
+    if (v.size() == 3) {
+      if (v[2] < 0) throw UsageError("--view: DISTANCE must be >= 0 (0 = frame the model)");
+      o.distance = v[2];
+    }
+    scene.camera.view = o;
+  }
+  if (given("--eye")) {
+    LookAtView l;
+    l.eye = vec3(f.eye, "--eye");
+    // The target defaults to the bounding centre; main() fills it in once the mesh is loaded.
+    l.target = l.eye;
+    if (const auto* old = std::get_if<LookAtView>(&scene.camera.view)) l.up = old->up;
+    scene.camera.view = l;
+  }
+  if (given("--target") || given("--up")) {
+    auto* l = std::get_if<LookAtView>(&scene.camera.view);
+    if (!l) throw UsageError(std::string(given("--target") ? "--target" : "--up") + " needs --eye");
+    if (given("--target")) l->target = vec3(f.target, "--target");
+    if (given("--up")) {
+      l->up = vec3(f.up, "--up");
+      if (squaredNorm(l->up) == 0) throw UsageError("--up: must be a non-zero vector");
+    }
+  }
+  if (given("--fov")) {
+    const double fov = number(f.fov, "--fov");
+    if (!(fov > 0 && fov < 180)) throw UsageError("--fov: must be in (0, 180) degrees (got " + f.fov + ")");
+    scene.camera.projection = Camera::Projection::Perspective;
+    scene.camera.fovYDegrees = fov;
+  }
+  if (given("--ortho")) {
+    const double h = number(f.ortho, "--ortho");
+    if (!(h > 0)) throw UsageError("--ortho: HEIGHT must be > 0 (got " + f.ortho + ")");
+    scene.camera.projection = Camera::Projection::Orthographic;
+    scene.camera.orthoHeight = h;
+  }
+  if (given("--lines")) {
+    for (LineType t : kAllLineTypes) scene.lineType(t).enabled = false;
+    for (const auto& name : split(f.lines, ',')) {
+      try {
+        scene.lineType(lineTypeFromString(name)).enabled = true;
+      } catch (const std::exception& e) {
+        throw UsageError(std::string("--lines: ") + e.what());
+      }
+    }
+  }
+  if (given("--pel-threshold")) {
+    StrengthThreshold t;
+    try {
+      t = parseStrengthThreshold(f.pelThreshold);
+    } catch (const std::exception& e) {
+      throw UsageError("--pel-threshold: " + std::string(e.what()));
+    }
+    const bool percentile = t.mode == StrengthThreshold::Mode::Percentile;
+    if (!std::isfinite(t.value) || t.value < 0 || (percentile && t.value > 100))
+      throw UsageError("--pel-threshold: expected a strength >= 0 or pPERCENTILE with 0..100 (got '" +
+                       f.pelThreshold + "')");
+    scene.pel.threshold = t;
+  }
+  if (given("--smooth-normals")) {
+    scene.geometry.smoothNormals = true;
+    scene.geometry.smoothingRadius = 0;
+    if (f.smooth != "auto") {
+      const double r = number(f.smooth, "--smooth-normals");
+      if (r < 0) throw UsageError("--smooth-normals: RADIUS must be >= 0 (got " + f.smooth + ")");
+      scene.geometry.smoothingRadius = r;
+    }
+  }
+  if (given("--light")) {
+    scene.lights.auxiliary.clear();
+    for (const auto& spec : f.lights) scene.lights.auxiliary.push_back(parseLight(spec));
+  }
+  if (f.hidden) scene.output.hiddenLines = true;
+  if (given("--background")) {
+    if (f.background == "white") scene.output.background = Background::White;
+    else if (f.background == "transparent") scene.output.background = Background::Transparent;
+    else throw UsageError("--background: expected white or transparent (got '" + f.background + "')");
+  }
+  if (f.rejectNonManifold) scene.mesh.rejectNonManifold = true;
+}
+
+// Fails before any rendering when an output cannot be written at all.
+void checkOutputFolder(const std::string& path) {
+  const fs::path parent = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !fs::is_directory(parent, ec))
+    throw InputError(path + ": output folder '" + parent.string() + "' does not exist");
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory");
+}
+
+void warn(const std::string& message) { std::cerr << kProgram << ": warning: " << oneLine(message) << "\n"; }
+
+int run(int argc, char** argv) {
+  CLI::App app{"Draws Photic Extremum Lines and contours of a 3D mesh as SVG and PNG."};
+  app.footer(kFooter);
+  Flags f;
+  app.add_option("INPUT", f.input, "mesh (.obj .off .ply .stl .om) or scene (.json)")->required();
+  app.add_option("-o,--output", f.outputs, "output file, .svg or .png (repeatable)")->required();
+  app.add_option("--size", f.size, "image size WIDTHxHEIGHT in pixels (default 1024x1024)");
+  auto* view = app.add_option("--view", f.view, "orbit camera AZIMUTH,ELEVATION[,DISTANCE] in degrees; "
+                                                 "DISTANCE in bounding radii, 0 = frame the model");
+  auto* eye = app.add_option("--eye", f.eye, "camera position X,Y,Z (model coordinates)");
+  app.add_option("--target", f.target, "point looked at X,Y,Z (default: the bounding centre)");
+  app.add_option("--up", f.up, "camera up vector X,Y,Z (default 0,1,0)");
+  auto* fov = app.add_option("--fov", f.fov, "perspective, vertical field of view in degrees (default 30)");
+  auto* ortho = app.add_option("--ortho", f.ortho, "orthographic, HEIGHT of the view in model units");
+  view->excludes(eye);
+  fov->excludes(ortho);
+  app.add_option("--lines", f.lines, "line types to draw: pel,contours,mesh-contours (default pel,contours)");
+  app.add_option("--pel-threshold", f.pelThreshold, "PEL strength threshold: VALUE or pPERCENTILE (default p" +
+                                                        thresholdToString(kDefaultPelThreshold).substr(1) + ")");
+  app.add_flag("--smooth-normals{auto}", f.smooth,
+               "bilateral normal smoothing; --smooth-normals=RADIUS in model units (default: automatic)");
+  app.add_option("--light", f.lights, "auxiliary light SPEC (repeatable, see below)");
+  app.add_flag("--hidden", f.hidden, "also draw hidden lines (dashed grey, below the visible ones)");
+  app.add_option("--background", f.background, "PNG background: white or transparent (default white)");
+  app.add_option("--threads", f.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 4096));
+  app.add_flag("--reject-non-manifold", f.rejectNonManifold, "fail on non-manifold input instead of splitting it");
+  app.add_option("--stats", f.stats, "write render statistics (JSON) to FILE");
+  app.add_option("--save-scene", f.saveScene, "write the scene as rendered (JSON) to FILE");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    throw UsageError(e.what());
+  }
+
+  enum class Format { Svg, Png };
+  std::vector<Format> formats;
+  for (const auto& out : f.outputs) {
+    const std::string ext = lower(fs::path(out).extension().string());
+    if (ext == ".svg") formats.push_back(Format::Svg);
+    else if (ext == ".png") formats.push_back(Format::Png);
+    else throw UsageError("-o " + out + ": unknown output format '" + ext + "' (expected .svg or .png)");
+  }
+
+  // Flags are checked against a scratch scene first, so a bad flag is a usage
+  // error (2) whatever state the input file is in.
+  {
+    Scene scratch;
+    scratch.mesh.path = f.input;
+    // A scene file may hold the look_at camera that --target alone adjusts;
+    // that combination is checked again once the file is read.
+    if (app.count("--target") || app.count("--up")) scratch.camera.view = LookAtView{};
+    applyFlags(f, app, scratch);
+  }
+
+  std::unique_ptr<tbb::global_control> threads;
+  if (f.threads > 0)
+    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, f.threads);
+
+  for (const auto& out : f.outputs) checkOutputFolder(out);
+  if (!f.stats.empty()) checkOutputFolder(f.stats);
+  if (!f.saveScene.empty()) checkOutputFolder(f.saveScene);
+
+  Scene scene;
+  if (lower(fs::path(f.input).extension().string()) == ".json") {
+    scene = loadScene(f.input);
+  } else {
+    scene.mesh.path = f.input;
+  }
+  applyFlags(f, app, scene);
+  const bool autoTarget = app.count("--eye") > 0 && app.count("--target") == 0;
+  if (!autoTarget) {
+    try {
+      validateScene(scene);
+    } catch (const ParameterError& e) {
+      throw UsageError(e.what());
+    }
+  }
+
+  RenderSession session;
+  session.prepare(scene);
+  for (const auto& w : session.mesh().report.warnings(session.mesh().path)) warn(w);
+  if (autoTarget) {
+    auto& l = std::get<LookAtView>(scene.camera.view);
+    l.target = session.mesh().transform.center;
+    if (l.eye == l.target) throw UsageError("--eye: the eye is at the bounding centre; give --target");
+    try {
+      validateScene(scene);
+    } catch (const ParameterError& e) {
+      throw UsageError(e.what());
+    }
+  }
+
+  RenderResult result = session.render(scene);
+  for (std::size_t i = 0; i < f.outputs.size(); ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    if (formats[i] == Format::Svg) writeSvg(result.drawing, f.outputs[i]);
+    else writePng(result.drawing, f.outputs[i], scene.output.background);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    result.addTiming(formats[i] == Format::Svg ? "svg" : "png", ms);
+    std::cout << "wrote " << f.outputs[i] << "\n";
+  }
+  if (!f.saveScene.empty()) {
+    saveScene(scene, f.saveScene);
+    std::cout << "wrote " << f.saveScene << "\n";
+  }
+  if (!f.stats.empty()) {
+    writeStats(result, f.stats);
+    std::cout << "wrote " << f.stats << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto error = [](const std::string& message, int code) {
+    std::cerr << kProgram << ": error: " << oneLine(message) << "\n";
+    return code;
+  };
+  try {
+    return run(argc, argv);
+  } catch (const UsageError& e) {
+    return error(e.what(), 2);
+  } catch (const std::exception& e) {
+    // InputError, and ParameterError from values that do not fit the mesh
+    // (a light region holding no vertex): bad input, not bad usage.
+    return error(e.what(), 1);
+  } catch (...) {
+    return error("unexpected internal error", 1);
+  }
+}

@@ -1,0 +1,173 @@
+#include "photic/scene/Scene.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "photic/core/error.h"
+
+namespace photic {
+
+namespace {
+
+LineStyle style(const char* color, double width, bool dashed) {
+  LineStyle s;
+  s.color = color;
+  s.width = width;
+  s.opacity = 1.0;
+  s.dashed = dashed;
+  return s;
+}
+
+// Hidden parts are drawn the same way for every type: thin, grey, dashed, so
+// they read as construction lines under the drawing.
+LineStyle hiddenStyle() { return style("#9a9a9a", 0.8, true); }
+
+std::string shortest(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string str(double v) { return shortest(v); }
+
+void requireFinite(double v, const std::string& field) {
+  if (!std::isfinite(v)) throw ParameterError(field + " must be a finite number");
+}
+
+void requireFinite(Vec3 v, const std::string& field) {
+  if (!isFinite(v)) throw ParameterError(field + " must be finite");
+}
+
+void requireAtLeast(double v, double low, const std::string& field) {
+  requireFinite(v, field);
+  if (v < low) throw ParameterError(field + " must be >= " + str(low) + " (got " + str(v) + ")");
+}
+
+void validateStyle(const LineStyle& s, const std::string& field) {
+  try {
+    parseColor(s.color);
+  } catch (const std::exception&) {
+    throw ParameterError(field + ".color must be \"#rrggbb\" (got \"" + s.color + "\")");
+  }
+  requireAtLeast(s.width, 0, field + ".width");
+  requireAtLeast(s.opacity, 0, field + ".opacity");
+  if (s.opacity > 1) throw ParameterError(field + ".opacity must be <= 1 (got " + str(s.opacity) + ")");
+}
+
+void validateThreshold(const StrengthThreshold& t, const std::string& field) {
+  requireFinite(t.value, field);
+  if (t.value < 0) throw ParameterError(field + " must be >= 0 (got " + thresholdToString(t) + ")");
+  if (t.mode == StrengthThreshold::Mode::Percentile && t.value > 100)
+    throw ParameterError(field + " percentile must be in 0..100 (got " + thresholdToString(t) + ")");
+}
+
+void validateLight(const SceneLight& l, const std::string& field) {
+  requireFinite(l.position, field + ".position");
+  requireFinite(l.direction, field + ".direction");
+  if (l.type == AuxiliaryLight::Type::Directional && squaredNorm(l.direction) == 0)
+    throw ParameterError(field + ".direction of a directional light must be non-zero");
+  requireFinite(l.intensity, field + ".intensity");
+  requireAtLeast(l.kc, 0, field + ".attenuation[0]");
+  requireAtLeast(l.kl, 0, field + ".attenuation[1]");
+  requireAtLeast(l.kq, 0, field + ".attenuation[2]");
+  if (l.kc + l.kl + l.kq <= 0) throw ParameterError(field + ".attenuation must not be all zero");
+  requireAtLeast(l.cutoffDegrees, 0, field + ".cutoff");
+  if (l.cutoffDegrees > 180) throw ParameterError(field + ".cutoff must be <= 180 (got " + str(l.cutoffDegrees) + ")");
+  if (const auto* s = std::get_if<SphereRegion>(&l.region)) {
+    requireFinite(s->center, field + ".region.center");
+    requireFinite(s->radius, field + ".region.radius");
+    if (!(s->radius > 0)) throw ParameterError(field + ".region.radius must be > 0 (got " + str(s->radius) + ")");
+  } else {
+    const auto& v = std::get<VertexRegion>(l.region);
+    if (v.empty()) throw ParameterError(field + ".region.vertices must not be empty");
+    for (int i : v)
+      if (i < 0) throw ParameterError(field + ".region.vertices has a negative index (" + std::to_string(i) + ")");
+  }
+}
+
+}  // namespace
+
+Scene::Scene() {
+  pel.enabled = true;
+  pel.threshold = kDefaultPelThreshold;
+  pel.visible = style("#000000", 1.2, false);
+  pel.hidden = hiddenStyle();
+
+  contours.enabled = true;
+  contours.visible = style("#000000", 1.8, false);
+  contours.hidden = hiddenStyle();
+
+  meshContours.enabled = false;
+  meshContours.visible = style("#000000", 1.8, false);
+  meshContours.hidden = hiddenStyle();
+}
+
+LineTypeSettings& Scene::lineType(LineType type) {
+  switch (type) {
+    case LineType::Pel: return pel;
+    case LineType::Contour: return contours;
+    case LineType::MeshContour: return meshContours;
+  }
+  return pel;
+}
+
+const LineTypeSettings& Scene::lineType(LineType type) const {
+  return const_cast<Scene*>(this)->lineType(type);
+}
+
+std::string thresholdToString(const StrengthThreshold& t) {
+  const std::string number = shortest(t.value);
+  return t.mode == StrengthThreshold::Mode::Percentile ? "p" + number : number;
+}
+
+void validateScene(const Scene& s) {
+  if (s.mesh.path.empty()) throw ParameterError("mesh.path must not be empty");
+  requireAtLeast(s.geometry.smoothingRadius, 0, "geometry.smoothing_radius");
+
+  const SceneCamera& c = s.camera;
+  if (const auto* o = std::get_if<OrbitView>(&c.view)) {
+    requireFinite(o->azimuthDegrees, "camera.orbit.azimuth");
+    requireFinite(o->elevationDegrees, "camera.orbit.elevation");
+    requireAtLeast(o->distance, 0, "camera.orbit.distance");
+  } else {
+    const auto& v = std::get<LookAtView>(c.view);
+    requireFinite(v.eye, "camera.look_at.eye");
+    requireFinite(v.target, "camera.look_at.target");
+    requireFinite(v.up, "camera.look_at.up");
+    if (v.eye == v.target) throw ParameterError("camera.look_at.eye and target must differ");
+    if (squaredNorm(v.up) == 0) throw ParameterError("camera.look_at.up must be non-zero");
+  }
+  requireFinite(c.fovYDegrees, "camera.fov");
+  if (!(c.fovYDegrees > 0 && c.fovYDegrees < 180))
+    throw ParameterError("camera.fov must be in (0, 180) degrees (got " + str(c.fovYDegrees) + ")");
+  requireAtLeast(c.orthoHeight, 0, "camera.ortho_height");
+
+  requireFinite(s.lights.mainIntensity, "lights.main.intensity");
+  for (std::size_t i = 0; i < s.lights.auxiliary.size(); ++i)
+    validateLight(s.lights.auxiliary[i], "lights.auxiliary[" + std::to_string(i) + "]");
+
+  for (LineType t : kAllLineTypes) {
+    const std::string field = "lines." + toString(t);
+    const LineTypeSettings& l = s.lineType(t);
+    validateThreshold(l.threshold, field + ".threshold");
+    validateStyle(l.visible, field + ".visible");
+    validateStyle(l.hidden, field + ".hidden");
+  }
+
+  // Large enough for print, small enough that a typo cannot ask cairo for terabytes.
+  constexpr int kMaxSide = 32768;
+  for (auto [v, name] : {std::pair{s.output.width, "output.width"}, std::pair{s.output.height, "output.height"}}) {
+    if (v < 1) throw ParameterError(std::string(name) + " must be >= 1 (got " + std::to_string(v) + ")");
+    if (v > kMaxSide)
+      throw ParameterError(std::string(name) + " must be <= " + std::to_string(kMaxSide) + " (got " +
+                           std::to_string(v) + ")");
+  }
+
+  requireAtLeast(s.visibility.offset, 0, "visibility.offset");
+  requireAtLeast(s.visibility.contourOffset, 0, "visibility.contour_offset");
+  if (s.visibility.refinementSteps < 0 || s.visibility.refinementSteps > 60)
+    throw ParameterError("visibility.refinement_steps must be in 0..60 (got " +
+                         std::to_string(s.visibility.refinementSteps) + ")");
+}
+
+}  // namespace photic

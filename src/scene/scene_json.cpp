@@ -1,0 +1,461 @@
+// Scene <-> JSON. Reading goes through a small checked-object helper that
+// records which keys were consumed, so that every object can reject the keys
+// it does not know, naming them with their full path ("lines.pel.widht").
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <set>
+
+#include "photic/core/atomic_file.h"
+#include "photic/core/error.h"
+#include "photic/scene/scene_io.h"
+
+namespace photic {
+
+namespace fs = std::filesystem;
+using ojson = nlohmann::ordered_json;
+using json = nlohmann::json;
+
+namespace {
+
+constexpr int kFormatVersion = 1;
+
+// One JSON object being read. `where` is its path for messages ("" = top level).
+class Reader {
+ public:
+  Reader(const json& j, std::string where, const std::string& file) : j_(j), where_(std::move(where)), file_(file) {
+    if (!j_.is_object()) fail(where_.empty() ? "the top level must be a JSON object" : where_ + " must be an object");
+  }
+
+  [[noreturn]] void fail(const std::string& problem) const { throw InputError(file_ + ": " + problem); }
+  std::string field(const char* key) const { return where_.empty() ? key : where_ + "." + key; }
+
+  const json* find(const char* key) {
+    const auto it = j_.find(key);
+    if (it == j_.end()) return nullptr;
+    used_.insert(key);
+    return &*it;
+  }
+  bool has(const char* key) const { return j_.contains(key); }
+
+  void number(const char* key, double& out) {
+    if (const json* v = find(key)) out = toNumber(*v, field(key));
+  }
+  void integer(const char* key, int& out) {
+    if (const json* v = find(key)) out = toInteger(*v, field(key));
+  }
+  void boolean(const char* key, bool& out) {
+    if (const json* v = find(key)) {
+      if (!v->is_boolean()) fail(field(key) + " must be true or false (got " + v->dump() + ")");
+      out = v->get<bool>();
+    }
+  }
+  void string(const char* key, std::string& out) {
+    if (const json* v = find(key)) {
+      if (!v->is_string()) fail(field(key) + " must be a string (got " + v->dump() + ")");
+      out = v->get<std::string>();
+    }
+  }
+  void vec3(const char* key, Vec3& out) {
+    if (const json* v = find(key)) {
+      if (!v->is_array() || v->size() != 3) fail(field(key) + " must be an array of 3 numbers");
+      for (int i = 0; i < 3; ++i) out[i] = toNumber((*v)[i], field(key) + "[" + std::to_string(i) + "]");
+    }
+  }
+  template <class Enum, class Parse>
+  void enumeration(const char* key, Enum& out, Parse parse, const char* expected) {
+    std::string s;
+    if (!has(key)) return;
+    string(key, s);
+    try {
+      out = parse(s);
+    } catch (const std::exception&) {
+      fail(field(key) + ": unknown value \"" + s + "\" (expected " + expected + ")");
+    }
+  }
+
+  double toNumber(const json& v, const std::string& name) const {
+    if (!v.is_number()) fail(name + " must be a number (got " + v.dump() + ")");
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) fail(name + " must be a finite number");
+    return d;
+  }
+  int toInteger(const json& v, const std::string& name) const {
+    const double d = toNumber(v, name);
+    if (d != std::floor(d) || std::abs(d) > std::numeric_limits<int>::max())
+      fail(name + " must be an integer (got " + v.dump() + ")");
+    return static_cast<int>(d);
+  }
+
+  // Every key not consumed is a typo or a field of a newer format.
+  void finish() const {
+    for (const auto& [key, value] : j_.items())
+      if (!used_.count(key)) fail("unknown key \"" + field(key.c_str()) + "\"");
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  const json& j_;
+  std::string where_;
+  const std::string& file_;
+  std::set<std::string> used_;
+};
+
+Camera::Projection projectionFromString(const std::string& s) {
+  if (s == "perspective") return Camera::Projection::Perspective;
+  if (s == "orthographic") return Camera::Projection::Orthographic;
+  throw ParameterError(s);
+}
+const char* toString(Camera::Projection p) {
+  return p == Camera::Projection::Perspective ? "perspective" : "orthographic";
+}
+MainLight mainLightFromString(const std::string& s) {
+  if (s == "headlight") return MainLight::Headlight;
+  if (s == "eye-point") return MainLight::EyePoint;
+  throw ParameterError(s);
+}
+const char* toString(MainLight m) { return m == MainLight::Headlight ? "headlight" : "eye-point"; }
+Background backgroundFromString(const std::string& s) {
+  if (s == "white") return Background::White;
+  if (s == "transparent") return Background::Transparent;
+  throw ParameterError(s);
+}
+const char* toString(Background b) { return b == Background::White ? "white" : "transparent"; }
+
+void readStyle(Reader& parent, const char* key, LineStyle& s) {
+  const json* j = parent.find(key);
+  if (!j) return;
+  Reader r(*j, parent.field(key), parent.file());
+  r.string("color", s.color);
+  r.number("width", s.width);
+  r.number("opacity", s.opacity);
+  r.boolean("dashed", s.dashed);
+  r.finish();
+}
+
+void readLineType(Reader& parent, const char* key, LineTypeSettings& l) {
+  const json* j = parent.find(key);
+  if (!j) return;
+  Reader r(*j, parent.field(key), parent.file());
+  r.boolean("enabled", l.enabled);
+  if (const json* t = r.find("threshold")) {
+    const std::string name = r.field("threshold");
+    if (t->is_number()) {
+      l.threshold = {StrengthThreshold::Mode::Absolute, r.toNumber(*t, name)};
+    } else if (t->is_string()) {
+      try {
+        l.threshold = parseStrengthThreshold(t->get<std::string>());
+      } catch (const std::exception& e) {
+        r.fail(name + ": " + e.what());
+      }
+    } else {
+      r.fail(name + " must be a number or a string such as \"0.2\" or \"p60\" (got " + t->dump() + ")");
+    }
+  }
+  readStyle(r, "visible", l.visible);
+  readStyle(r, "hidden", l.hidden);
+  r.finish();
+}
+
+void readCamera(Reader& parent, SceneCamera& c) {
+  const json* j = parent.find("camera");
+  if (!j) return;
+  Reader r(*j, "camera", parent.file());
+  r.enumeration("projection", c.projection, projectionFromString, "perspective or orthographic");
+  r.number("fov", c.fovYDegrees);
+  r.number("ortho_height", c.orthoHeight);
+  if (r.has("orbit") && r.has("look_at")) r.fail("camera: give either \"orbit\" or \"look_at\", not both");
+  if (const json* o = r.find("orbit")) {
+    OrbitView v;
+    Reader ro(*o, "camera.orbit", parent.file());
+    ro.number("azimuth", v.azimuthDegrees);
+    ro.number("elevation", v.elevationDegrees);
+    ro.number("distance", v.distance);
+    ro.finish();
+    c.view = v;
+  } else if (const json* l = r.find("look_at")) {
+    LookAtView v;
+    Reader rl(*l, "camera.look_at", parent.file());
+    rl.vec3("eye", v.eye);
+    rl.vec3("target", v.target);
+    rl.vec3("up", v.up);
+    rl.finish();
+    c.view = v;
+  }
+  r.finish();
+}
+
+SceneLight readLight(const json& j, const std::string& where, const std::string& file) {
+  SceneLight l;
+  Reader r(j, where, file);
+  r.enumeration("type", l.type, auxiliaryLightTypeFromString, "spot, point or directional");
+  r.vec3("position", l.position);
+  r.vec3("direction", l.direction);
+  r.number("intensity", l.intensity);
+  Vec3 atten{l.kc, l.kl, l.kq};
+  r.vec3("attenuation", atten);
+  l.kc = atten.x, l.kl = atten.y, l.kq = atten.z;
+  r.number("cutoff", l.cutoffDegrees);
+  const json* region = r.find("region");
+  if (!region) r.fail(where + ".region is required");
+  Reader rr(*region, where + ".region", file);
+  if (rr.has("vertices")) {
+    if (rr.has("center") || rr.has("radius")) rr.fail(where + ".region: give either \"vertices\" or \"center\"/\"radius\"");
+    const json& v = *rr.find("vertices");
+    if (!v.is_array()) rr.fail(where + ".region.vertices must be an array of vertex indices");
+    VertexRegion ids;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      ids.push_back(rr.toInteger(v[i], where + ".region.vertices[" + std::to_string(i) + "]"));
+    l.region = std::move(ids);
+  } else {
+    if (!rr.has("center") || !rr.has("radius")) rr.fail(where + ".region needs \"center\" and \"radius\" (or \"vertices\")");
+    SphereRegion s;
+    rr.vec3("center", s.center);
+    rr.number("radius", s.radius);
+    l.region = s;
+  }
+  rr.finish();
+  r.finish();
+  return l;
+}
+
+void readLights(Reader& parent, SceneLights& lights) {
+  const json* j = parent.find("lights");
+  if (!j) return;
+  Reader r(*j, "lights", parent.file());
+  if (const json* m = r.find("main")) {
+    Reader rm(*m, "lights.main", parent.file());
+    rm.enumeration("type", lights.main, mainLightFromString, "headlight or eye-point");
+    rm.number("intensity", lights.mainIntensity);
+    rm.finish();
+  }
+  if (const json* a = r.find("auxiliary")) {
+    if (!a->is_array()) r.fail("lights.auxiliary must be an array");
+    lights.auxiliary.clear();
+    for (std::size_t i = 0; i < a->size(); ++i)
+      lights.auxiliary.push_back(readLight((*a)[i], "lights.auxiliary[" + std::to_string(i) + "]", parent.file()));
+  }
+  r.finish();
+}
+
+Scene readScene(const json& root, const std::string& file, const std::string& baseDir) {
+  Reader r(root, "", file);
+  const json* version = r.find("photic_scene");
+  if (!version) r.fail("not a Photic scene (no \"photic_scene\" key)");
+  if (r.toInteger(*version, "photic_scene") != kFormatVersion)
+    r.fail("unsupported scene format version " + version->dump() + " (this build reads version 1)");
+
+  Scene s;
+  const json* mesh = r.find("mesh");
+  if (!mesh) r.fail("mesh is required");
+  {
+    Reader rm(*mesh, "mesh", file);
+    if (!rm.has("path")) rm.fail("mesh.path is required");
+    rm.string("path", s.mesh.path);
+    rm.boolean("reject_non_manifold", s.mesh.rejectNonManifold);
+    rm.finish();
+  }
+  if (const json* g = r.find("geometry")) {
+    Reader rg(*g, "geometry", file);
+    rg.boolean("smooth_normals", s.geometry.smoothNormals);
+    rg.number("smoothing_radius", s.geometry.smoothingRadius);
+    rg.finish();
+  }
+  readCamera(r, s.camera);
+  readLights(r, s.lights);
+  if (const json* l = r.find("lines")) {
+    Reader rl(*l, "lines", file);
+    readLineType(rl, "pel", s.pel);
+    readLineType(rl, "contours", s.contours);
+    readLineType(rl, "mesh-contours", s.meshContours);
+    rl.finish();
+  }
+  if (const json* o = r.find("output")) {
+    Reader ro(*o, "output", file);
+    ro.integer("width", s.output.width);
+    ro.integer("height", s.output.height);
+    ro.enumeration("background", s.output.background, backgroundFromString, "white or transparent");
+    ro.boolean("hidden_lines", s.output.hiddenLines);
+    ro.finish();
+  }
+  if (const json* v = r.find("visibility")) {
+    Reader rv(*v, "visibility", file);
+    rv.number("offset", s.visibility.offset);
+    rv.number("contour_offset", s.visibility.contourOffset);
+    rv.integer("refinement_steps", s.visibility.refinementSteps);
+    rv.finish();
+  }
+  r.finish();
+
+  try {
+    validateScene(s);
+  } catch (const ParameterError& e) {
+    throw InputError(file + ": " + e.what());
+  }
+  if (!baseDir.empty() && fs::path(s.mesh.path).is_relative())
+    s.mesh.path = (fs::path(baseDir) / s.mesh.path).lexically_normal().string();
+  return s;
+}
+
+ojson vec(Vec3 v) { return ojson::array({v.x, v.y, v.z}); }
+
+ojson style(const LineStyle& s) {
+  return {{"color", s.color}, {"width", s.width}, {"opacity", s.opacity}, {"dashed", s.dashed}};
+}
+
+ojson light(const SceneLight& l) {
+  ojson j;
+  j["type"] = toString(l.type);
+  j["position"] = vec(l.position);
+  j["direction"] = vec(l.direction);
+  j["intensity"] = l.intensity;
+  j["attenuation"] = ojson::array({l.kc, l.kl, l.kq});
+  j["cutoff"] = l.cutoffDegrees;
+  if (const auto* s = std::get_if<SphereRegion>(&l.region))
+    j["region"] = {{"center", vec(s->center)}, {"radius", s->radius}};
+  else
+    j["region"] = {{"vertices", std::get<VertexRegion>(l.region)}};
+  return j;
+}
+
+// The mesh path as it should appear in a file stored in baseDir.
+std::string relativeMeshPath(const std::string& mesh, const std::string& baseDir) {
+  if (baseDir.empty()) return mesh;
+  std::error_code ec;
+  const fs::path abs = fs::absolute(mesh, ec).lexically_normal();
+  const fs::path base = fs::absolute(baseDir, ec).lexically_normal();
+  if (ec) return mesh;
+  // A path that would climb all the way to the root is no more portable than
+  // the absolute one, and harder to read.
+  auto a = abs.begin(), b = base.begin();
+  int shared = 0;
+  for (; a != abs.end() && b != base.end() && *a == *b; ++a, ++b) ++shared;
+  if (shared <= 1) return abs.generic_string();
+  const fs::path rel = abs.lexically_relative(base);
+  return rel.empty() ? abs.generic_string() : rel.generic_string();
+}
+
+// nlohmann's indented output puts every number of a vector on its own line;
+// arrays of plain numbers read better on one line ("[0.5, 1, 2]").
+std::string compactNumberArrays(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  bool inString = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      out += c;
+      if (c == '\\' && i + 1 < text.size()) out += text[++i];
+      else if (c == '"') inString = false;
+      continue;
+    }
+    if (c == '"') inString = true;
+    if (c == '[') {
+      const std::size_t close = text.find_first_of("[]{}\"", i + 1);
+      if (close != std::string::npos && text[close] == ']') {
+        std::string inner;
+        for (std::size_t k = i + 1; k < close; ++k)
+          if (!std::isspace(static_cast<unsigned char>(text[k]))) inner += text[k] == ',' ? ", " : std::string(1, text[k]);
+        out += "[" + inner + "]";
+        i = close;
+        continue;
+      }
+    }
+    out += c;
+  }
+  return out;
+}
+
+std::string oneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
+}  // namespace
+
+std::string toJson(const Scene& s, const std::string& baseDir) {
+  ojson j;
+  j["photic_scene"] = kFormatVersion;
+  j["mesh"] = {{"path", relativeMeshPath(s.mesh.path, baseDir)}, {"reject_non_manifold", s.mesh.rejectNonManifold}};
+  j["geometry"] = {{"smooth_normals", s.geometry.smoothNormals}, {"smoothing_radius", s.geometry.smoothingRadius}};
+
+  ojson cam;
+  cam["projection"] = toString(s.camera.projection);
+  cam["fov"] = s.camera.fovYDegrees;
+  cam["ortho_height"] = s.camera.orthoHeight;
+  if (const auto* o = std::get_if<OrbitView>(&s.camera.view)) {
+    cam["orbit"] = {{"azimuth", o->azimuthDegrees}, {"elevation", o->elevationDegrees}, {"distance", o->distance}};
+  } else {
+    const auto& v = std::get<LookAtView>(s.camera.view);
+    cam["look_at"] = {{"eye", vec(v.eye)}, {"target", vec(v.target)}, {"up", vec(v.up)}};
+  }
+  j["camera"] = cam;
+
+  ojson aux = ojson::array();
+  for (const SceneLight& l : s.lights.auxiliary) aux.push_back(light(l));
+  j["lights"] = {{"main", {{"type", toString(s.lights.main)}, {"intensity", s.lights.mainIntensity}}},
+                 {"auxiliary", aux}};
+
+  ojson lines;
+  for (LineType t : kAllLineTypes) {
+    const LineTypeSettings& l = s.lineType(t);
+    lines[toString(t)] = {{"enabled", l.enabled},
+                          {"threshold", thresholdToString(l.threshold)},
+                          {"visible", style(l.visible)},
+                          {"hidden", style(l.hidden)}};
+  }
+  j["lines"] = lines;
+  j["output"] = {{"width", s.output.width},
+                 {"height", s.output.height},
+                 {"background", toString(s.output.background)},
+                 {"hidden_lines", s.output.hiddenLines}};
+  j["visibility"] = {{"offset", s.visibility.offset},
+                     {"contour_offset", s.visibility.contourOffset},
+                     {"refinement_steps", s.visibility.refinementSteps}};
+  return compactNumberArrays(j.dump(2)) + "\n";
+}
+
+Scene fromJson(const std::string& text, const std::string& name, const std::string& baseDir) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(name + ": file is empty");
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::exception& e) {
+    std::string what = e.what();
+    // Drop nlohmann's "[json.exception.parse_error.101] " tag: the user wants the position and the problem.
+    if (const auto p = what.find("] "); what.rfind("[json.exception", 0) == 0 && p != std::string::npos)
+      what = what.substr(p + 2);
+    throw InputError(name + ": not valid JSON (" + oneLine(what) + ")");
+  }
+  try {
+    return readScene(root, name, baseDir);
+  } catch (const json::exception& e) {
+    throw InputError(name + ": " + oneLine(e.what()));
+  }
+}
+
+Scene loadScene(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a scene file");
+  if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": read error");
+  const fs::path parent = fs::path(path).parent_path();
+  return fromJson(text.str(), path, parent.empty() ? "." : parent.string());
+}
+
+void saveScene(const Scene& scene, const std::string& path) {
+  const fs::path parent = fs::path(path).parent_path();
+  writeFileAtomically(path, toJson(scene, parent.empty() ? "." : parent.string()));
+}
+
+}  // namespace photic

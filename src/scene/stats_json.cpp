@@ -1,0 +1,41 @@
+// Render statistics as JSON, for scripts that track line counts and timings.
+#include <nlohmann/json.hpp>
+
+#include "photic/core/atomic_file.h"
+#include "photic/scene/pipeline.h"
+
+namespace photic {
+
+std::string statsJson(const RenderResult& r) {
+  using ojson = nlohmann::ordered_json;
+  ojson j;
+  j["mesh"] = {{"path", r.mesh.path},
+               {"vertices", r.mesh.vertices},
+               {"faces", r.mesh.faces},
+               {"warnings", r.mesh.warnings}};
+  j["image"] = {{"width", r.drawing.width}, {"height", r.drawing.height}};
+  ojson lines = ojson::object();
+  for (const LineTypeStats& s : r.lines) {
+    lines[toString(s.type)] = {{"candidates", s.candidates},
+                               {"polylines", s.polylines},
+                               {"visible_pieces", s.visiblePieces},
+                               {"hidden_pieces", s.hiddenPieces},
+                               {"vertices", s.vertices},
+                               {"threshold", s.threshold},
+                               {"visible_length_model", s.visibleLengthModel},
+                               {"hidden_length_model", s.hiddenLengthModel},
+                               {"visible_length_px", s.visibleLengthPixels},
+                               {"hidden_length_px", s.hiddenLengthPixels}};
+  }
+  j["lines"] = lines;
+  ojson timings = ojson::object();
+  for (const auto& [stage, ms] : r.timingsMs) timings[stage] = ms;
+  j["timings_ms"] = timings;
+  return j.dump(2) + "\n";
+}
+
+void writeStats(const RenderResult& result, const std::string& path) {
+  writeFileAtomically(path, statsJson(result));
+}
+
+}  // namespace photic

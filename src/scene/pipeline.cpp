@@ -254,18 +254,22 @@ RenderResult RenderSession::render(const Scene& scene) {
     result.addTiming(toString(type), timed([&] {
       switch (type) {
         case LineType::Pel: {
-          // Thresholded here rather than inside the stage so the resolved
-          // absolute value (a percentile's meaning this frame) can be reported.
+          // The stage thresholds while tracing (weak lines are never built)
+          // and reports the absolute value a percentile stood for.
           PelParameters params;
-          params.threshold = {StrengthThreshold::Mode::Absolute, 0.0};
+          params.threshold = settings.threshold;
           st.lines = photicExtremumLines(geometry, s.prepared, camera, params, &s.workspace);
           break;
         }
         case LineType::Contour: st.lines = smoothContours(geometry, camera); break;
         case LineType::MeshContour: st.lines = meshContours(geometry, camera); break;
       }
-      st.stats.candidates = st.lines.lines.size();
-      st.stats.threshold = applyThreshold(st.lines.lines, settings.threshold);
+      if (type != LineType::Pel) {
+        st.lines.candidates = st.lines.lines.size();
+        st.lines.threshold = applyThreshold(st.lines.lines, settings.threshold);
+      }
+      st.stats.candidates = st.lines.candidates;
+      st.stats.threshold = st.lines.threshold;
     }));
     st.stats.polylines = st.lines.lines.size();
     st.stats.vertices = st.lines.vertexCount();

@@ -28,8 +28,10 @@ enum class LineType { Pel, Contour, MeshContour };
 struct LineSet {
   LineType type = LineType::Pel;
   std::vector<Polyline> lines;
-  // The absolute strength threshold that was applied (0 when none).
+  // The absolute strength threshold that was applied (0 when none), and how
+  // many lines were found before it was applied.
   double threshold = 0;
+  std::size_t candidates = 0;
 
   std::size_t vertexCount() const;
   double totalLength() const;  // working-space units

@@ -33,9 +33,10 @@ inline float zeroCrossing(double a, double b) {
 // everything else becomes closed loops. Deterministic: the result depends only
 // on the inputs, never on thread count. Every polyline's strength is set
 // (strength.h); with a threshold, lines below it are dropped before they are
-// built and the absolute value applied is stored in *appliedThreshold.
+// built, the absolute value applied is stored in *appliedThreshold and the
+// number of chains found before thresholding in *candidates.
 std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCrossings& crossings,
                                          const StrengthThreshold* threshold = nullptr,
-                                         double* appliedThreshold = nullptr);
+                                         double* appliedThreshold = nullptr, std::size_t* candidates = nullptr);
 
 }  // namespace photic

@@ -123,7 +123,7 @@ LineSet photicExtremumLines(const Geometry& geometry, const PreparedLights& ligh
   EdgeCrossings crossings{std::move(ws.crossingT), std::move(ws.crossingG)};
   LineSet out;
   out.type = LineType::Pel;
-  out.lines = traceEdgeCrossings(geometry, crossings, &params.threshold, &out.threshold, &out.candidates);
+  out.lines = traceEdgeCrossings(geometry, crossings, &params.threshold, &out.threshold, &out.candidates, &ws.trace);
   ws.crossingT = std::move(crossings.t);
   ws.crossingG = std::move(crossings.gradientMagnitude);
   return out;

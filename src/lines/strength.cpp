@@ -52,10 +52,15 @@ std::string toString(const StrengthThreshold& t) {
 
 double resolveThreshold(const StrengthThreshold& t, const std::vector<Polyline>& lines) {
   if (t.mode == StrengthThreshold::Mode::Absolute) return t.value;
-  if (lines.empty()) return 0;
   std::vector<double> s;
   s.reserve(lines.size());
   for (const auto& l : lines) s.push_back(l.strength);
+  return resolveThreshold(t, std::move(s));
+}
+
+double resolveThreshold(const StrengthThreshold& t, std::vector<double> s) {
+  if (t.mode == StrengthThreshold::Mode::Absolute) return t.value;
+  if (s.empty()) return 0;
   std::sort(s.begin(), s.end());
   // Linear interpolation between order statistics.
   const double pos = t.value / 100.0 * double(s.size() - 1);

@@ -58,19 +58,26 @@ void compactKept(const std::vector<float>& t, std::vector<int>& kept, std::vecto
 
 std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCrossings& crossings,
                                          const StrengthThreshold* threshold, double* appliedThreshold,
-                                         std::size_t* candidateCount) {
+                                         std::size_t* candidateCount, TraceWorkspace* workspace) {
+  TraceWorkspace local;
+  TraceWorkspace& ws = workspace ? *workspace : local;
   const auto& topo = geometry.topology();
   const auto& P = geometry.mesh().positions;
   const auto& N = geometry.vertexNormals();
 
-  std::vector<int> kept, slot;
+  auto& kept = ws.kept;
+  auto& slot = ws.slot;
   compactKept(crossings.t, kept, slot);
   const std::size_t K = kept.size();
 
   // Per kept crossing: its attributes, and through each of the edge's two
   // faces the neighbouring kept crossing when that face holds exactly two.
-  std::vector<LineVertex> vertex(K);
-  std::vector<std::array<int, 2>> next(K), nextFace(K);
+  auto& vertex = ws.vertex;
+  auto& next = ws.next;
+  auto& nextFace = ws.nextFace;
+  vertex.resize(K);
+  next.resize(K);
+  nextFace.resize(K);
   parallelFor(K, 2048, [&](std::size_t i) {
     const int e = kept[i];
     const auto& ev = topo.edgeVertices[e];
@@ -101,10 +108,16 @@ std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCro
 
   // Chains, flat: chain c covers entries chainStart[c] .. chainStart[c+1] of
   // (kept index, face of the following segment).
-  std::vector<int> chainNode, chainFace, chainStart{0};
-  std::vector<std::uint8_t> chainClosed, visited(K, 0);
-  chainNode.reserve(K);
-  chainFace.reserve(K);
+  auto& chainNode = ws.chainNode;
+  auto& chainFace = ws.chainFace;
+  auto& chainStart = ws.chainStart;
+  auto& chainClosed = ws.chainClosed;
+  auto& visited = ws.visited;
+  chainNode.clear();
+  chainFace.clear();
+  chainClosed.clear();
+  chainStart.assign(1, 0);
+  visited.assign(K, 0);
   auto walk = [&](int start, int cameFromFace) {
     bool closed = false;
     int i = start, prevFace = cameFromFace;
@@ -138,7 +151,8 @@ std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCro
   // Strength of every chain (the sum of lineStrength) before any polyline is
   // built, so lines below the threshold cost no allocation.
   const std::size_t C = chainClosed.size();
-  std::vector<Polyline> candidates(C);
+  auto& strength = ws.strength;
+  strength.resize(C);
   parallelFor(C, 64, [&](std::size_t c) {
     const int b = chainStart[c], n = chainStart[c + 1] - b;
     auto piece = [&](int x, int y) {
@@ -148,15 +162,20 @@ std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCro
     double s = 0;
     for (int k = 1; k < n; ++k) s += piece(k - 1, k);
     if (chainClosed[c] && n > 2) s += piece(n - 1, 0);
-    candidates[c].strength = s;
+    strength[c] = s;
   });
-  const double cut = threshold ? resolveThreshold(*threshold, candidates) : 0.0;
+  const double cut = threshold ? resolveThreshold(*threshold, strength) : 0.0;
   if (appliedThreshold) *appliedThreshold = threshold ? cut : 0.0;
   if (candidateCount) *candidateCount = C;
 
+  // Kept chains get consecutive output slots (a prefix count keeps the order).
+  std::vector<int> outSlot(C + 1, 0);
+  for (std::size_t c = 0; c < C; ++c) outSlot[c + 1] = outSlot[c] + int(!threshold || strength[c] >= cut);
+  std::vector<Polyline> lines(outSlot[C]);
   parallelFor(C, 64, [&](std::size_t c) {
-    Polyline& line = candidates[c];
-    if (threshold && line.strength < cut) return;
+    if (outSlot[c + 1] == outSlot[c]) return;
+    Polyline& line = lines[outSlot[c]];
+    line.strength = strength[c];
     line.closed = chainClosed[c];
     line.vertices.reserve(chainStart[c + 1] - chainStart[c]);
     for (int k = chainStart[c]; k < chainStart[c + 1]; ++k) {
@@ -169,10 +188,9 @@ std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCro
     if (line.closed && line.vertices.size() > 1 && line.vertices.front().position == line.vertices.back().position)
       line.vertices.pop_back();
   });
-  std::vector<Polyline> lines;
-  lines.reserve(C);
-  for (auto& l : candidates)
-    if (l.vertices.size() >= 2) lines.push_back(std::move(l));
+  // A chain can shrink below two vertices only when all its crossings coincide.
+  lines.erase(std::remove_if(lines.begin(), lines.end(), [](const Polyline& l) { return l.vertices.size() < 2; }),
+              lines.end());
   return lines;
 }
 

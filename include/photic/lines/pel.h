@@ -9,6 +9,7 @@
 #include "photic/lighting/illumination.h"
 #include "photic/lines/LineSet.h"
 #include "photic/lines/strength.h"
+#include "photic/lines/trace.h"
 
 namespace photic {
 
@@ -35,6 +36,7 @@ struct PelWorkspace {
   std::vector<PelFields> fields;  // [0] main light, [1 + L] auxiliary light L
   std::vector<double> scratchU, scratchW;
   std::vector<float> crossingT, crossingG;
+  TraceWorkspace trace;
 };
 
 // One frame: evaluates f for the main light everywhere and for each auxiliary

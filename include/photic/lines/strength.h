@@ -27,6 +27,7 @@ std::string toString(const StrengthThreshold& t);
 
 // The absolute strength the threshold stands for on these lines.
 double resolveThreshold(const StrengthThreshold& t, const std::vector<Polyline>& lines);
+double resolveThreshold(const StrengthThreshold& t, std::vector<double> strengths);
 // Drops lines whose strength is below the resolved threshold; returns it.
 double applyThreshold(std::vector<Polyline>& lines, const StrengthThreshold& t);
 

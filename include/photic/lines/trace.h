@@ -1,6 +1,8 @@
 // Zero-crossing tracing shared by every line type that is the zero set of a
 // per-vertex scalar (PELs, smooth contours, ...). SPEC 1.4 steps 5–6.
 #pragma once
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "photic/lines/LineSet.h"
@@ -27,6 +29,17 @@ inline float zeroCrossing(double a, double b) {
   return static_cast<float>(a / (a - b));
 }
 
+// Buffers the tracer reuses from frame to frame, so that a steady stream of
+// frames allocates nothing large (fresh memory is costly: every page must be
+// faulted in). Opaque to callers.
+struct TraceWorkspace {
+  std::vector<int> kept, slot, chainNode, chainFace, chainStart;
+  std::vector<std::uint8_t> chainClosed, visited;
+  std::vector<LineVertex> vertex;
+  std::vector<std::array<int, 2>> next, nextFace;
+  std::vector<double> strength;
+};
+
 // Joins the two kept crossings of every face that has exactly two into a
 // segment and chains segments through shared edges into polylines: open
 // curves end where a face has a single kept crossing or at the boundary;
@@ -37,6 +50,7 @@ inline float zeroCrossing(double a, double b) {
 // number of chains found before thresholding in *candidates.
 std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCrossings& crossings,
                                          const StrengthThreshold* threshold = nullptr,
-                                         double* appliedThreshold = nullptr, std::size_t* candidates = nullptr);
+                                         double* appliedThreshold = nullptr, std::size_t* candidates = nullptr,
+                                         TraceWorkspace* workspace = nullptr);
 
 }  // namespace photic

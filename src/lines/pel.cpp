@@ -28,6 +28,7 @@ void resize(PelFields& F, std::size_t V) {
   F.ww.resize(V);
   F.h.resize(V);
   F.k.resize(V);
+  F.ghk.resize(V);
 }
 
 // g = |∇f| and w = ∇f/|∇f| on `rows`.
@@ -66,6 +67,8 @@ void chain(const Geometry& geometry, PelFields& F, const std::vector<int>* gRows
   gradientMagnitude(op, F, gRows, V, minGradient);
   directionalDerivative(op, F, F.g, F.h, hRows, V);
   directionalDerivative(op, F, F.h, F.k, kRows, V);
+  // The edge pass reads g, h, k at both ends of every edge: one record per vertex.
+  forRows(kRows, V, [&](int v) { F.ghk[v] = {F.g[v], F.h[v], F.k[v]}; });
 }
 }  // namespace
 
@@ -109,14 +112,15 @@ LineSet photicExtremumLines(const Geometry& geometry, const PreparedLights& ligh
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, E, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t e = r.begin(); e < r.end(); ++e) {
       const int a = topo.edgeVertices[e][0], b = topo.edgeVertices[e][1];
-      const PelFields& F = ws.fields[anyAux ? 1 + edgeRegion(lights, a, b) : 0];
+      const auto& ghk = ws.fields[anyAux ? 1 + edgeRegion(lights, a, b) : 0].ghk;
+      const auto &A = ghk[a], &B = ghk[b];
       float t = -1.f;
-      if (F.g[a] > params.minGradient && F.g[b] > params.minGradient) {
-        t = zeroCrossing(F.h[a], F.h[b]);
-        if (t >= 0 && !((1 - t) * F.k[a] + t * F.k[b] < 0)) t = -1.f;
+      if (A[0] > params.minGradient && B[0] > params.minGradient) {
+        t = zeroCrossing(A[1], B[1]);
+        if (t >= 0 && !((1 - t) * A[2] + t * B[2] < 0)) t = -1.f;
       }
       ws.crossingT[e] = t;
-      ws.crossingG[e] = t >= 0 ? float((1 - t) * F.g[a] + t * F.g[b]) : 0.f;
+      ws.crossingG[e] = t >= 0 ? float((1 - t) * A[0] + t * B[0]) : 0.f;
     }
   });
 

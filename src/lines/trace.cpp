@@ -73,11 +73,9 @@ std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCro
   // Per kept crossing: its attributes, and through each of the edge's two
   // faces the neighbouring kept crossing when that face holds exactly two.
   auto& vertex = ws.vertex;
-  auto& next = ws.next;
-  auto& nextFace = ws.nextFace;
+  auto& link = ws.link;
   vertex.resize(K);
-  next.resize(K);
-  nextFace.resize(K);
+  link.resize(K);
   parallelFor(K, 2048, [&](std::size_t i) {
     const int e = kept[i];
     const auto& ev = topo.edgeVertices[e];
@@ -86,9 +84,11 @@ std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCro
     v.position = (1 - t) * P[ev[0]] + t * P[ev[1]];
     v.normal = normalized((1 - t) * N[ev[0]] + t * N[ev[1]]);
     v.gradientMagnitude = crossings.gradientMagnitude[e];
+    TraceWorkspace::Link& L = link[i];
+    L.ownFace = topo.edgeFaces[e][0];
     for (int s = 0; s < 2; ++s) {
       const int f = topo.edgeFaces[e][s];
-      next[i][s] = nextFace[i][s] = -1;
+      L.next[s] = L.face[s] = -1;
       if (f < 0) continue;
       int other = -1, count = 0;
       for (int j = 0; j < 3; ++j) {
@@ -99,12 +99,12 @@ std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCro
         }
       }
       if (count == 2) {
-        next[i][s] = other;
-        nextFace[i][s] = f;
+        L.next[s] = other;
+        L.face[s] = f;
       }
     }
   });
-  auto degree = [&](std::size_t i) { return int(next[i][0] >= 0) + int(next[i][1] >= 0); };
+  auto degree = [&](std::size_t i) { return int(link[i].next[0] >= 0) + int(link[i].next[1] >= 0); };
 
   // Chains, flat: chain c covers entries chainStart[c] .. chainStart[c+1] of
   // (kept index, face of the following segment).
@@ -123,19 +123,18 @@ std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCro
     int i = start, prevFace = cameFromFace;
     for (;;) {
       visited[i] = 1;
-      const int s = (next[i][0] >= 0 && nextFace[i][0] != prevFace) ? 0
-                    : (next[i][1] >= 0 && nextFace[i][1] != prevFace) ? 1 : -1;
-      const int ownFace = topo.edgeFaces[kept[i]][0];
+      const TraceWorkspace::Link& L = link[i];
+      const int s = (L.next[0] >= 0 && L.face[0] != prevFace) ? 0 : (L.next[1] >= 0 && L.face[1] != prevFace) ? 1 : -1;
       chainNode.push_back(i);
-      chainFace.push_back(s >= 0 ? nextFace[i][s] : (prevFace >= 0 ? prevFace : ownFace));
+      chainFace.push_back(s >= 0 ? L.face[s] : (prevFace >= 0 ? prevFace : L.ownFace));
       if (s < 0) break;
-      const int o = next[i][s];
+      const int o = L.next[s];
       if (o == start) {
         closed = true;
         break;
       }
       if (visited[o]) break;  // cannot happen on a manifold mesh; guards bad input
-      prevFace = nextFace[i][s];
+      prevFace = L.face[s];
       i = o;
     }
     chainStart.push_back(int(chainNode.size()));
@@ -146,7 +145,7 @@ std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCro
   for (std::size_t i = 0; i < K; ++i)
     if (!visited[i] && degree(i) == 1) walk(int(i), -1);
   for (std::size_t i = 0; i < K; ++i)
-    if (!visited[i] && degree(i) == 2) walk(int(i), nextFace[i][1]);
+    if (!visited[i] && degree(i) == 2) walk(int(i), link[i].face[1]);
 
   // Strength of every chain (the sum of lineStrength) before any polyline is
   // built, so lines below the threshold cost no allocation.

@@ -27,6 +27,7 @@
 
 #include "photic/core/error.h"
 #include "photic/mesh/load.h"
+#include "photic/mesh/reorder.h"
 
 namespace photic {
 
@@ -484,6 +485,7 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
   LoadedMesh out;
   out.path = path;
   out.mesh = cleanPolygonSoup(soup, path, options.clean, &out.report);
+  if (options.reorder) reorderForLocality(out.mesh);
   if (options.normalize) {
     out.transform = unitSphereTransform(out.mesh);
     applyTransform(out.mesh, out.transform);

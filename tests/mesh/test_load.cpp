@@ -113,9 +113,11 @@ std::string tetraOff() {
   return "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
 }
 
+// The file's own coordinates and order, so tests can compare with what they wrote.
 MeshLoadOptions raw() {
   MeshLoadOptions o;
   o.normalize = false;
+  o.reorder = false;
   return o;
 }
 
@@ -228,7 +230,9 @@ TEST_F(LoadTest, UppercaseExtensionIsAccepted) {
 
 TEST_F(LoadTest, NormalisesIntoUnitSphere) {
   const std::string path = write("cube.obj", cubeObj());
-  const LoadedMesh n = loadMesh(path);
+  MeshLoadOptions normalised = raw();
+  normalised.normalize = true;
+  const LoadedMesh n = loadMesh(path, normalised);
   const LoadedMesh r = loadMesh(path, raw());
   double maxR = 0;
   for (const Vec3& p : n.mesh.positions) maxR = std::max(maxR, norm(p));

@@ -2,6 +2,7 @@
 // illumination along its own gradient direction is a maximum,
 //   D_w |∇f| = 0  and  D_w D_w |∇f| < 0,   w = ∇f / |∇f|.
 #pragma once
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -29,6 +30,7 @@ struct PelFields {
   std::vector<double> wu, ww;  // w = ∇f/|∇f| in the vertex frame (0 where undefined)
   std::vector<double> h;    // D_w |∇f|
   std::vector<double> k;    // D_w D_w |∇f|
+  std::vector<std::array<double, 3>> ghk;  // (g, h, k) together, for the edge pass
 };
 
 // Scratch buffers reused from frame to frame (no allocation in steady state).

@@ -36,7 +36,14 @@ struct TraceWorkspace {
   std::vector<int> kept, slot, chainNode, chainFace, chainStart;
   std::vector<std::uint8_t> chainClosed, visited;
   std::vector<LineVertex> vertex;
-  std::vector<std::array<int, 2>> next, nextFace;
+  // Per kept crossing: the neighbouring kept crossing through each of its
+  // edge's faces (-1: none) and that face; one record so a walk step is one load.
+  struct Link {
+    int next[2];
+    int face[2];
+    int ownFace;
+  };
+  std::vector<Link> link;
   std::vector<double> strength;
 };
 

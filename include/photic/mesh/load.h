@@ -23,6 +23,9 @@ struct MeshLoadOptions {
   MeshCleanOptions clean;
   // Normalise into the unit bounding sphere (transform kept in LoadedMesh).
   bool normalize = true;
+  // Renumber vertices and faces for memory locality (mesh/reorder.h). Vertex
+  // indices elsewhere (scene regions) refer to the mesh as loaded, after this.
+  bool reorder = true;
   // Refuse inputs above this many faces (after triangulation) with a clear error.
   std::size_t maxFaces = 40'000'000;
 };

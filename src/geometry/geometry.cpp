@@ -4,6 +4,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "../core/parallel.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -51,21 +53,14 @@ const MeshTopology& Geometry::topology() const {
   return cache_->topology;
 }
 
-namespace {
-template <class F>
-void parallelFor(std::size_t n, F&& body) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i < r.end(); ++i) body(i);
-  });
-}
-}  // namespace
+using detail::parallelFor;
 
 const std::vector<Vec3>& Geometry::faceNormals() const {
   cache_->faceOnce([&] {
     const auto& P = mesh_.positions;
     cache_->faceNormals.resize(mesh_.faces.size());
     cache_->faceAreas.resize(mesh_.faces.size());
-    parallelFor(mesh_.faces.size(), [&](std::size_t f) {
+    parallelFor(mesh_.faces.size(), 2048, [&](std::size_t f) {
       const auto& t = mesh_.faces[f];
       const Vec3 c = cross(P[t[1]] - P[t[0]], P[t[2]] - P[t[0]]);
       const double n = norm(c);
@@ -89,7 +84,7 @@ const std::vector<Vec3>& Geometry::rawVertexNormals() const {
     N.assign(P.size(), Vec3{});
     // Max (1999): each face contributes its normal scaled by sin(angle)/(|e1||e2|),
     // i.e. cross(e1, e2)/(|e1|²|e2|²); the result is exact on a sphere.
-    parallelFor(P.size(), [&](std::size_t v) {
+    parallelFor(P.size(), 2048, [&](std::size_t v) {
       Vec3 sum;
       for (int k = topo.vertexFaceStart[v]; k < topo.vertexFaceStart[v + 1]; ++k) {
         const auto& t = mesh_.faces[topo.vertexFaces[k]];
@@ -121,7 +116,7 @@ const TangentFrames& Geometry::tangentFrames() const {
     auto& F = cache_->frames;
     F.u.resize(P.size());
     F.w.resize(P.size());
-    parallelFor(P.size(), [&](std::size_t v) {
+    parallelFor(P.size(), 2048, [&](std::size_t v) {
       // u: the first neighbour's direction projected into the tangent plane
       // (any choice works; this one is deterministic and well conditioned).
       Vec3 u;
@@ -145,13 +140,13 @@ const std::vector<std::array<double, 3>>& Geometry::cornerAreas() const {
   cache_->areaOnce([&] {
     const auto& P = mesh_.positions;
     cache_->cornerAreas.resize(mesh_.faces.size());
-    parallelFor(mesh_.faces.size(), [&](std::size_t f) {
+    parallelFor(mesh_.faces.size(), 2048, [&](std::size_t f) {
       cache_->cornerAreas[f] = detail::mixedVoronoiCornerAreas(P[mesh_.faces[f][0]], P[mesh_.faces[f][1]],
                                                                P[mesh_.faces[f][2]]);
     });
     const auto& topo = topology();
     cache_->vertexAreas.assign(P.size(), 0.0);
-    parallelFor(P.size(), [&](std::size_t v) {
+    parallelFor(P.size(), 2048, [&](std::size_t v) {
       double a = 0;
       for (int k = topo.vertexFaceStart[v]; k < topo.vertexFaceStart[v + 1]; ++k) {
         const int f = topo.vertexFaces[k];

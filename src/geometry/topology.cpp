@@ -3,6 +3,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "../core/parallel.h"
+
 #include <algorithm>
 
 #include "geometry_internal.h"
@@ -10,13 +12,6 @@
 namespace photic::detail {
 
 namespace {
-template <class F>
-void parallelFor(std::size_t n, F&& body) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i < r.end(); ++i) body(i);
-  });
-}
-
 void exclusiveScan(std::vector<int>& counts) {
   int sum = 0;
   for (int& c : counts) {
@@ -74,7 +69,7 @@ MeshTopology buildTopology(const TriMesh& mesh) {
   // Edge (a,b), a < b, is owned by a: numbered by a, then by b.
   std::vector<int> edgeStart(V + 1, 0);
   std::vector<int> firstHigher(V, 0);  // index in a's neighbour list of the first b > a
-  parallelFor(V, [&](std::size_t v) {
+  parallelFor(V, 1024, [&](std::size_t v) {
     const int* begin = t.vertexNeighbors.data() + t.vertexNeighborStart[v];
     const int* end = t.vertexNeighbors.data() + t.vertexNeighborStart[v + 1];
     const int* hi = std::upper_bound(begin, end, int(v));
@@ -84,7 +79,7 @@ MeshTopology buildTopology(const TriMesh& mesh) {
   exclusiveScan(edgeStart);
   const int E = edgeStart[V];
   t.edgeVertices.resize(E);
-  parallelFor(V, [&](std::size_t v) {
+  parallelFor(V, 1024, [&](std::size_t v) {
     const int s = t.vertexNeighborStart[v] + firstHigher[v], n = t.vertexNeighborStart[v + 1] - s;
     for (int i = 0; i < n; ++i) t.edgeVertices[edgeStart[v] + i] = {int(v), t.vertexNeighbors[s + i]};
   });
@@ -95,7 +90,7 @@ MeshTopology buildTopology(const TriMesh& mesh) {
     return edgeStart[a] + int(std::lower_bound(begin, end, b) - begin);
   };
   t.faceEdges.resize(F);
-  parallelFor(F, [&](std::size_t f) {
+  parallelFor(F, 1024, [&](std::size_t f) {
     const auto& c = mesh.faces[f];
     for (int i = 0; i < 3; ++i) t.faceEdges[f][i] = edgeId(c[i], c[(i + 1) % 3]);
   });

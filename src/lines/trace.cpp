@@ -10,6 +10,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "../core/parallel.h"
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -19,14 +21,9 @@
 
 namespace photic {
 
-namespace {
-template <class F>
-void parallelFor(std::size_t n, std::size_t grain, F&& body) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i < r.end(); ++i) body(i);
-  });
-}
+using detail::parallelFor;
 
+namespace {
 // Indices e with t[e] >= 0, in increasing order, and the inverse map
 // slot[e] (-1 when not kept). Blocked count / prefix / fill, so it is
 // parallel and still deterministic.

@@ -16,29 +16,15 @@
 #include "photic/core/atomic_file.h"
 #include "photic/core/error.h"
 #include "photic/output/writers.h"
+#include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
 using namespace photic;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("photic-svg-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path)) names.push_back(e.path().filename().string());
-    return names;
-  }
+struct TempDir : photic::testing::TempDir {
+  TempDir() : photic::testing::TempDir("photic-svg-test") {}
 };
 
 std::string readFile(const fs::path& p) {

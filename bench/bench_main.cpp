@@ -5,6 +5,8 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <cstdlib>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +14,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "photic/core/memory.h"
 #include "photic/geometry/Geometry.h"
 #include "photic/lines/contours.h"
 #include "photic/lines/pel.h"
@@ -187,4 +190,12 @@ const int registered = registerAll();
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // As photic-render does; PHOTIC_BENCH_PLAIN_MALLOC=1 measures glibc's defaults.
+  if (!std::getenv("PHOTIC_BENCH_PLAIN_MALLOC")) tuneAllocatorForLargeArrays();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

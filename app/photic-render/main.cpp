@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "photic/core/error.h"
+#include "photic/core/memory.h"
 #include "photic/output/writers.h"
 #include "photic/scene/pipeline.h"
 #include "photic/scene/scene_io.h"
@@ -414,6 +415,7 @@ int main(int argc, char** argv) {
     std::cerr << kProgram << ": error: " << oneLine(message) << "\n";
     return code;
   };
+  tuneAllocatorForLargeArrays();
   try {
     return run(argc, argv);
   } catch (const UsageError& e) {

@@ -71,6 +71,7 @@ VertexGradientOperator buildVertexGradientOperator(const TriMesh& mesh, const Me
       for (int k = topo.vertexNeighborStart[v], i = row + 1; k < topo.vertexNeighborStart[v + 1]; ++k, ++i)
         op.column[i] = topo.vertexNeighbors[k];
       if (!(vertexAreas[v] > 0)) continue;  // isolated or degenerate: gradient 0
+      double* sum = op.coefficient.data() + 2 * std::size_t(row);
       const Vec3 n = vertexNormals[v], u = frames.u[v], w = frames.w[v];
       for (int k = topo.vertexFaceStart[v]; k < topo.vertexFaceStart[v + 1]; ++k) {
         const int f = topo.vertexFaces[k];
@@ -79,14 +80,17 @@ VertexGradientOperator buildVertexGradientOperator(const TriMesh& mesh, const Me
         const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
         const double weight = cornerAreas[f][corner] / vertexAreas[v];
         const Vec3 N = faceNormals[f];
+        // The face's tangent plane rotated onto v's: u and w taken back into the
+        // face plane once, so each corner costs two dot products.
+        const Vec3 uf = rotateIntoPlane(u, n, N), wf = rotateIntoPlane(w, n, N);
+        const double scale = weight / (2 * faceAreas[f]);
         for (int j = 0; j < 3; ++j) {
           // ∂(∇g_T)/∂g_j = N_T × e_j / (2 A_T), e_j the edge opposite corner j (counter-clockwise).
-          const Vec3 e = P[t[(j + 2) % 3]] - P[t[(j + 1) % 3]];
-          const Vec3 b = rotateIntoPlane(cross(N, e) / (2 * faceAreas[f]), N, n) * weight;
+          const Vec3 b = cross(N, P[t[(j + 2) % 3]] - P[t[(j + 1) % 3]]) * scale;
           int slot = row;
           while (slot < rowEnd && op.column[slot] != t[j]) ++slot;
-          op.coefficient[2 * slot] += dot(b, u);
-          op.coefficient[2 * slot + 1] += dot(b, w);
+          sum[2 * (slot - row)] += dot(b, uf);
+          sum[2 * (slot - row) + 1] += dot(b, wf);
         }
       }
     }

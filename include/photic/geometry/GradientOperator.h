@@ -21,7 +21,9 @@ struct VertexGradientOperator {
   // CSR rows, one per vertex: entries rowStart[v] .. rowStart[v+1].
   std::vector<int> rowStart;
   std::vector<int> column;
-  // (cu, cw) interleaved: coefficient[2*k], coefficient[2*k+1].
+  // (cu, cw) interleaved: coefficient[2*k], coefficient[2*k+1]. Double
+  // precision keeps the operator exact for linear functions; single precision
+  // was measured to save only ~5 % of a frame.
   std::vector<double> coefficient;
 
   std::size_t rows() const { return rowStart.empty() ? 0 : rowStart.size() - 1; }

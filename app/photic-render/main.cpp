@@ -309,7 +309,7 @@ int run(int argc, char** argv) {
   fov->excludes(ortho);
   app.add_option("--lines", f.lines, "line types to draw: pel,contours,mesh-contours (default pel,contours)");
   app.add_option("--pel-threshold", f.pelThreshold, "PEL strength threshold: VALUE or pPERCENTILE (default " +
-                                                        thresholdToString(kDefaultPelThreshold) + ")");
+                                                        toString(kDefaultPelThreshold) + ")");
   app.add_flag("--smooth-normals{auto}", f.smooth,
                "bilateral normal smoothing; --smooth-normals=RADIUS in model units (default: automatic)");
   app.add_option("--light", f.lights, "auxiliary light SPEC (repeatable, see below)");

@@ -22,13 +22,12 @@ LineStyle style(const char* color, double width, bool dashed) {
 // they read as construction lines under the drawing.
 LineStyle hiddenStyle() { return style("#9a9a9a", 0.8, true); }
 
-std::string shortest(double v) {
+// The shortest text that reads back as v.
+std::string str(double v) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
 }
-
-std::string str(double v) { return shortest(v); }
 
 void requireFinite(double v, const std::string& field) {
   if (!std::isfinite(v)) throw ParameterError(field + " must be a finite number");
@@ -56,9 +55,9 @@ void validateStyle(const LineStyle& s, const std::string& field) {
 
 void validateThreshold(const StrengthThreshold& t, const std::string& field) {
   requireFinite(t.value, field);
-  if (t.value < 0) throw ParameterError(field + " must be >= 0 (got " + thresholdToString(t) + ")");
+  if (t.value < 0) throw ParameterError(field + " must be >= 0 (got " + toString(t) + ")");
   if (t.mode == StrengthThreshold::Mode::Percentile && t.value > 100)
-    throw ParameterError(field + " percentile must be in 0..100 (got " + thresholdToString(t) + ")");
+    throw ParameterError(field + " percentile must be in 0..100 (got " + toString(t) + ")");
 }
 
 void validateLight(const SceneLight& l, const std::string& field) {
@@ -113,11 +112,6 @@ LineTypeSettings& Scene::lineType(LineType type) {
 
 const LineTypeSettings& Scene::lineType(LineType type) const {
   return const_cast<Scene*>(this)->lineType(type);
-}
-
-std::string thresholdToString(const StrengthThreshold& t) {
-  const std::string number = shortest(t.value);
-  return t.mode == StrengthThreshold::Mode::Percentile ? "p" + number : number;
 }
 
 void validateScene(const Scene& s) {

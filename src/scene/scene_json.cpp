@@ -406,7 +406,7 @@ std::string toJson(const Scene& s, const std::string& baseDir) {
   for (LineType t : kAllLineTypes) {
     const LineTypeSettings& l = s.lineType(t);
     lines[toString(t)] = {{"enabled", l.enabled},
-                          {"threshold", thresholdToString(l.threshold)},
+                          {"threshold", toString(l.threshold)},
                           {"visible", style(l.visible)},
                           {"hidden", style(l.hidden)}};
   }

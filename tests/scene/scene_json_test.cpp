@@ -400,9 +400,9 @@ TEST(SceneValidate, RejectsOutOfRangeValues) {
 }
 
 TEST(SceneThreshold, ShortestTextRoundTrips) {
-  EXPECT_EQ(thresholdToString({StrengthThreshold::Mode::Percentile, 60}), "p60");
-  EXPECT_EQ(thresholdToString({StrengthThreshold::Mode::Absolute, 0.2}), "0.2");
+  EXPECT_EQ(toString({StrengthThreshold::Mode::Percentile, 60}), "p60");
+  EXPECT_EQ(toString({StrengthThreshold::Mode::Absolute, 0.2}), "0.2");
   const StrengthThreshold t{StrengthThreshold::Mode::Absolute, 0.1 + 0.2};
-  const StrengthThreshold back = parseStrengthThreshold(thresholdToString(t));
+  const StrengthThreshold back = parseStrengthThreshold(toString(t));
   EXPECT_EQ(back.value, t.value);
 }

@@ -23,6 +23,7 @@ struct StrengthThreshold {
 
 // "0.25" → absolute 0.25; "p60" → 60th percentile. Throws ParameterError.
 StrengthThreshold parseStrengthThreshold(const std::string& text);
+// The shortest text that parses back to the same threshold: "0.2", "p60".
 std::string toString(const StrengthThreshold& t);
 
 // The absolute strength the threshold stands for on these lines.

@@ -122,7 +122,4 @@ inline constexpr LineType kAllLineTypes[] = {LineType::Pel, LineType::Contour, L
 // message names the field, e.g. "output.width must be >= 1 (got 0)".
 void validateScene(const Scene& scene);
 
-// Shortest text that parses back to the same threshold: "0.2", "p60".
-std::string thresholdToString(const StrengthThreshold& t);
-
 }  // namespace photic

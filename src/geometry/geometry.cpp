@@ -31,7 +31,8 @@ struct Once {
 };
 
 struct Geometry::Cache {
-  Once topologyOnce, faceOnce, rawNormalOnce, normalOnce, frameOnce, areaOnce, gradientOnce, boundsOnce;
+  Once topologyOnce, faceOnce, rawNormalOnce, normalOnce, frameOnce, areaOnce, gradientOnce, boundsOnce,
+      curvatureOnce;
   MeshTopology topology;
   std::vector<Vec3> faceNormals;
   std::vector<double> faceAreas;
@@ -40,6 +41,7 @@ struct Geometry::Cache {
   std::vector<std::array<double, 3>> cornerAreas;
   std::vector<double> vertexAreas;
   VertexGradientOperator gradient;
+  Curvatures curvatures;
   double meanEdge = 0, radius = 0;
   Vec3 center;
 };
@@ -171,6 +173,14 @@ const VertexGradientOperator& Geometry::vertexGradient() const {
                                                            vertexAreas());
   });
   return cache_->gradient;
+}
+
+const Curvatures& Geometry::curvatures() const {
+  cache_->curvatureOnce([&] {
+    cache_->curvatures = detail::estimateCurvatures(mesh_, topology(), faceNormals(), vertexNormals(),
+                                                    tangentFrames(), cornerAreas(), vertexAreas());
+  });
+  return cache_->curvatures;
 }
 
 namespace {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "photic/geometry/GradientOperator.h"
+#include "photic/geometry/curvature.h"
 #include "photic/mesh/TriMesh.h"
 
 namespace photic {
@@ -77,6 +78,8 @@ class Geometry {
   const std::vector<double>& vertexAreas() const;
   // The per-face → per-vertex gradient operator of SPEC 1.4, in vertex frames.
   const VertexGradientOperator& vertexGradient() const;
+  // Shape operator, principal curvatures and directions per vertex (curvature.h).
+  const Curvatures& curvatures() const;
 
   double meanEdgeLength() const;
   // Radius of the bounding sphere around the bounding-box centre.

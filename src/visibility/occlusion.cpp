@@ -186,20 +186,40 @@ void OcclusionTester::visible(std::span<const Vec3> points, const Camera& camera
     std::fill_n(result.begin(), points.size(), std::uint8_t{1});
     return;
   }
-  // One occlusion ray per sample. Measured on a 280K-face sphere with 30K
-  // samples on one core, Embree's 16-wide packets (rtcOccluded16, coherent
-  // flag) were no faster than single rays (about 0.3 us each) and its stream
-  // query (rtcOccluded1M) was several times slower, so samples are not grouped.
+  // One occlusion ray per sample, cast in packets of 8 consecutive samples of
+  // a polyline: their origins are close and their directions nearly equal,
+  // so the packet traversal shares most BVH node tests.
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    RTCRay ray;
-    if (!Impl::makeRay(points[i], camera, offset, ray)) {
-      result[i] = 1;
-      continue;
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  for (std::size_t base = 0; base < points.size(); base += 8) {
+    alignas(32) RTCRay8 packet;
+    alignas(32) int valid[8];
+    for (int k = 0; k < 8; ++k) {
+      const std::size_t i = base + k;
+      RTCRay ray;
+      valid[k] = i < points.size() && Impl::makeRay(points[i], camera, offset, ray) ? -1 : 0;
+      if (!valid[k]) {
+        packet.tnear[k] = 0.f;
+        packet.tfar[k] = 0.f;
+        continue;
+      }
+      packet.org_x[k] = ray.org_x;
+      packet.org_y[k] = ray.org_y;
+      packet.org_z[k] = ray.org_z;
+      packet.dir_x[k] = ray.dir_x;
+      packet.dir_y[k] = ray.dir_y;
+      packet.dir_z[k] = ray.dir_z;
+      packet.tnear[k] = ray.tnear;
+      packet.tfar[k] = ray.tfar;
+      packet.time[k] = 0.f;
+      packet.mask[k] = 0xFFFFFFFFu;
+      packet.id[k] = 0;
+      packet.flags[k] = 0;
     }
-    rtcOccluded1(impl_->scene, &context, &ray);
-    result[i] = static_cast<std::uint8_t>(!(ray.tfar < 0.f));
+    rtcOccluded8(valid, impl_->scene, &context, &packet);
+    for (int k = 0; k < 8 && base + k < points.size(); ++k)
+      result[base + k] = valid[k] ? static_cast<std::uint8_t>(!(packet.tfar[k] < 0.f)) : std::uint8_t{1};
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -130,11 +131,22 @@ void BM_pel_frame(benchmark::State& state, std::string name) {
   const PelParameters params = benchParameters();
   int frame = 0;
   std::size_t vertices = 0;
+  PelWorkspace::Timings sum;
   for (auto _ : state) {
     const LineSet lines = photicExtremumLines(*m.geometry, m.lights, view(frame++, *m.geometry), params, &ws);
     vertices = lines.vertexCount();
     benchmark::DoNotOptimize(lines.lines.data());
+    sum.illumination += ws.timings.illumination;
+    sum.derivatives += ws.timings.derivatives;
+    sum.crossings += ws.timings.crossings;
+    sum.tracing += ws.timings.tracing;
   }
+  // Where a frame goes (mean ms per frame).
+  const double n = double(std::max<std::int64_t>(1, state.iterations()));
+  state.counters["f_ms"] = sum.illumination / n;
+  state.counters["derivatives_ms"] = sum.derivatives / n;
+  state.counters["crossings_ms"] = sum.crossings / n;
+  state.counters["tracing_ms"] = sum.tracing / n;
   state.counters["faces"] = double(m.geometry->faceCount());
   state.counters["line_vertices"] = double(vertices);
 }

@@ -4,6 +4,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "photic/geometry/Geometry.h"
@@ -88,9 +89,21 @@ LineSet photicExtremumLines(const Geometry& geometry, const PreparedLights& ligh
   ws.fields.resize(nFunctions);
   for (auto& F : ws.fields) resize(F, V);
 
+  using Clock = std::chrono::steady_clock;
+  auto lap = [last = Clock::now()](double& into) mutable {
+    const auto now = Clock::now();
+    into = std::chrono::duration<double, std::milli>(now - last).count();
+    last = now;
+  };
+  ws.timings = {};
+  double derivatives = 0;
+
   // Main light everywhere (it owns every vertex outside all regions).
   mainIllumination(camera, lights.rig.main, lights.rig.mainIntensity, P, N, ws.fields[0].f);
+  lap(ws.timings.illumination);
   chain(geometry, ws.fields[0], nullptr, nullptr, nullptr, params.minGradient);
+  lap(derivatives);
+  ws.timings.derivatives += derivatives;
 
   // Each auxiliary light only where its function is read (SPEC 1.2: one
   // function per vertex neighbourhood and per edge).
@@ -100,6 +113,8 @@ LineSet photicExtremumLines(const Geometry& geometry, const PreparedLights& ligh
     const AuxiliaryLight& light = lights.rig.auxiliary[L];
     forRows(&dom[4], V, [&](int v) { F.f[v] = auxiliaryIllumination(light, P[v], N[v]); });
     chain(geometry, F, &dom[3], &dom[2], &dom[1], params.minGradient);
+    lap(derivatives);
+    ws.timings.derivatives += derivatives;
   }
 
   // Kept crossings: h changes sign and the interpolated k is negative (a
@@ -124,10 +139,12 @@ LineSet photicExtremumLines(const Geometry& geometry, const PreparedLights& ligh
     }
   });
 
+  lap(ws.timings.crossings);
   EdgeCrossings crossings{std::move(ws.crossingT), std::move(ws.crossingG)};
   LineSet out;
   out.type = LineType::Pel;
   out.lines = traceEdgeCrossings(geometry, crossings, &params.threshold, &out.threshold, &out.candidates, &ws.trace);
+  lap(ws.timings.tracing);
   ws.crossingT = std::move(crossings.t);
   ws.crossingG = std::move(crossings.gradientMagnitude);
   return out;

@@ -39,6 +39,10 @@ struct PelWorkspace {
   std::vector<double> scratchU, scratchW;
   std::vector<float> crossingT, crossingG;
   TraceWorkspace trace;
+  // Milliseconds spent in each step of the last frame (for --stats and profiling).
+  struct Timings {
+    double illumination = 0, derivatives = 0, crossings = 0, tracing = 0;
+  } timings;
 };
 
 // One frame: evaluates f for the main light everywhere and for each auxiliary

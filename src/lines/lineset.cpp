@@ -28,6 +28,17 @@ std::string toString(LineType type) {
     case LineType::Pel: return "pel";
     case LineType::Contour: return "contours";
     case LineType::MeshContour: return "mesh-contours";
+    case LineType::Boundary: return "boundaries";
+    case LineType::Crease: return "creases";
+    case LineType::SuggestiveContour: return "suggestive-contours";
+    case LineType::SuggestiveHighlight: return "suggestive-highlights";
+    case LineType::PrincipalHighlight: return "principal-highlights";
+    case LineType::Ridge: return "ridges";
+    case LineType::Valley: return "valleys";
+    case LineType::ApparentRidge: return "apparent-ridges";
+    case LineType::Isophote: return "isophotes";
+    case LineType::MeanCurvatureZero: return "mean-curvature-zeros";
+    case LineType::GaussianCurvatureZero: return "gaussian-curvature-zeros";
   }
   return "unknown";
 }

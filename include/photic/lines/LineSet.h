@@ -21,9 +21,25 @@ struct Polyline {
   double strength = 0;     // ∫ |∇f| ds (SPEC 1.4 step 7), or the type's analogue
 };
 
-// Line types known to the pipeline; their names are used in the scene file,
-// on the command line and as SVG layer names.
-enum class LineType { Pel, Contour, MeshContour };
+// Line types; their names are used in the scene file, on the command line
+// and as SVG layer names. Only the types the pipeline can extract are
+// offered to users (see lineTypeFromString).
+enum class LineType {
+  Pel,
+  Contour,
+  MeshContour,
+  Boundary,
+  Crease,
+  SuggestiveContour,
+  SuggestiveHighlight,
+  PrincipalHighlight,
+  Ridge,
+  Valley,
+  ApparentRidge,
+  Isophote,
+  MeanCurvatureZero,
+  GaussianCurvatureZero,
+};
 
 struct LineSet {
   LineType type = LineType::Pel;

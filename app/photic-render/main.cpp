@@ -236,7 +236,7 @@ void applyFlags(const Flags& f, CLI::App& app, Scene& scene) {
     scene.camera.orthoHeight = h;
   }
   if (given("--lines")) {
-    for (LineType t : kAllLineTypes) scene.lineType(t).enabled = false;
+    for (LineType t : sceneLineTypes()) scene.lineType(t).enabled = false;
     for (const auto& name : split(f.lines, ',')) {
       try {
         scene.lineType(lineTypeFromString(name)).enabled = true;
@@ -256,7 +256,7 @@ void applyFlags(const Flags& f, CLI::App& app, Scene& scene) {
     if (!std::isfinite(t.value) || t.value < 0 || (percentile && t.value > 100))
       throw UsageError("--pel-threshold: expected a strength >= 0 or pPERCENTILE with 0..100 (got '" +
                        f.pelThreshold + "')");
-    scene.pel.threshold = t;
+    scene.lineType(LineType::Pel).threshold = t;
   }
   if (given("--smooth-normals")) {
     scene.geometry.smoothNormals = true;

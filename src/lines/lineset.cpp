@@ -1,5 +1,6 @@
 #include "photic/core/error.h"
 #include "photic/lines/LineSet.h"
+#include "photic/lines/extract.h"
 
 namespace photic {
 
@@ -44,10 +45,14 @@ std::string toString(LineType type) {
 }
 
 LineType lineTypeFromString(const std::string& s) {
-  if (s == "pel" || s == "pels") return LineType::Pel;
-  if (s == "contours" || s == "contour") return LineType::Contour;
-  if (s == "mesh-contours" || s == "mesh-contour") return LineType::MeshContour;
-  throw ParameterError("unknown line type '" + s + "' (expected pel, contours or mesh-contours)");
+  std::string known;
+  for (LineType t : availableLineTypes()) {
+    const std::string name = toString(t);
+    if (s == name || s + "s" == name) return t;  // the singular is accepted too
+    known += (known.empty() ? "" : ", ") + name;
+  }
+  if (s == "pels") return LineType::Pel;
+  throw ParameterError("unknown line type '" + s + "' (expected " + known + ")");
 }
 
 }  // namespace photic

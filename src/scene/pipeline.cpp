@@ -246,28 +246,15 @@ RenderResult RenderSession::render(const Scene& scene) {
     VisibleLines split;
   };
   std::vector<Stage> stages;
-  for (LineType type : kAllLineTypes) {
+  for (LineType type : sceneLineTypes()) {
     const LineTypeSettings& settings = scene.lineType(type);
     if (!settings.enabled) continue;
     Stage st;
     st.stats.type = type;
     result.addTiming(toString(type), timed([&] {
-      switch (type) {
-        case LineType::Pel: {
-          // The stage thresholds while tracing (weak lines are never built)
-          // and reports the absolute value a percentile stood for.
-          PelParameters params;
-          params.threshold = settings.threshold;
-          st.lines = photicExtremumLines(geometry, s.prepared, camera, params, &s.workspace);
-          break;
-        }
-        case LineType::Contour: st.lines = smoothContours(geometry, camera); break;
-        case LineType::MeshContour: st.lines = meshContours(geometry, camera); break;
-      }
-      if (type != LineType::Pel) {
-        st.lines.candidates = st.lines.lines.size();
-        st.lines.threshold = applyThreshold(st.lines.lines, settings.threshold);
-      }
+      LineParameters params;
+      params.threshold = settings.threshold;
+      st.lines = extractLines(type, geometry, s.prepared, camera, params, &s.workspace);
       st.stats.candidates = st.lines.candidates;
       st.stats.threshold = st.lines.threshold;
     }));

@@ -87,28 +87,23 @@ void validateLight(const SceneLight& l, const std::string& field) {
 }  // namespace
 
 Scene::Scene() {
+  for (LineTypeSettings& l : lines) {
+    l.enabled = false;
+    l.visible = style("#000000", 1.2, false);
+    l.hidden = hiddenStyle();
+  }
+  LineTypeSettings& pel = lineType(LineType::Pel);
   pel.enabled = true;
   pel.threshold = kDefaultPelThreshold;
-  pel.visible = style("#000000", 1.2, false);
-  pel.hidden = hiddenStyle();
 
+  LineTypeSettings& contours = lineType(LineType::Contour);
   contours.enabled = true;
   contours.visible = style("#000000", 1.8, false);
-  contours.hidden = hiddenStyle();
 
-  meshContours.enabled = false;
-  meshContours.visible = style("#000000", 1.8, false);
-  meshContours.hidden = hiddenStyle();
+  lineType(LineType::MeshContour).visible = style("#000000", 1.8, false);
 }
 
-LineTypeSettings& Scene::lineType(LineType type) {
-  switch (type) {
-    case LineType::Pel: return pel;
-    case LineType::Contour: return contours;
-    case LineType::MeshContour: return meshContours;
-  }
-  return pel;
-}
+LineTypeSettings& Scene::lineType(LineType type) { return lines[std::size_t(type)]; }
 
 const LineTypeSettings& Scene::lineType(LineType type) const {
   return const_cast<Scene*>(this)->lineType(type);
@@ -140,7 +135,7 @@ void validateScene(const Scene& s) {
   for (std::size_t i = 0; i < s.lights.auxiliary.size(); ++i)
     validateLight(s.lights.auxiliary[i], "lights.auxiliary[" + std::to_string(i) + "]");
 
-  for (LineType t : kAllLineTypes) {
+  for (LineType t : sceneLineTypes()) {
     const std::string field = "lines." + toString(t);
     const LineTypeSettings& l = s.lineType(t);
     validateThreshold(l.threshold, field + ".threshold");

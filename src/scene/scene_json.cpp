@@ -270,9 +270,7 @@ Scene readScene(const json& root, const std::string& file, const std::string& ba
   readLights(r, s.lights);
   if (const json* l = r.find("lines")) {
     Reader rl(*l, "lines", file);
-    readLineType(rl, "pel", s.pel);
-    readLineType(rl, "contours", s.contours);
-    readLineType(rl, "mesh-contours", s.meshContours);
+    for (LineType t : sceneLineTypes()) readLineType(rl, toString(t).c_str(), s.lineType(t));
     rl.finish();
   }
   if (const json* o = r.find("output")) {
@@ -403,7 +401,7 @@ std::string toJson(const Scene& s, const std::string& baseDir) {
                  {"auxiliary", aux}};
 
   ojson lines;
-  for (LineType t : kAllLineTypes) {
+  for (LineType t : sceneLineTypes()) {
     const LineTypeSettings& l = s.lineType(t);
     lines[toString(t)] = {{"enabled", l.enabled},
                           {"threshold", toString(l.threshold)},

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "photic/core/error.h"
+#include "photic/lines/extract.h"
 #include "photic/visibility/visibility.h"
 
 namespace photic {
@@ -153,7 +154,7 @@ VisibleLines splitByVisibility(const LineSet& lines, const OcclusionTester& test
   validate(meanEdgeLength, params);
   // Contours lie exactly on the visibility boundary (SPEC 3), where a ray
   // toward the viewer grazes the surface; they get the larger offset.
-  const bool onBoundary = lines.type == LineType::Contour || lines.type == LineType::MeshContour;
+  const bool onBoundary = liesOnVisibilityBoundary(lines.type);
   const double offset = (onBoundary ? params.contourOffset : params.offset) * meanEdgeLength;
 
   // Each polyline is split independently into its own slot, and the slots are

@@ -115,7 +115,7 @@ TEST(ResolveLights, SphereRegionsSelectVerticesInWorkingSpace) {
 }
 
 TEST_F(PipelineTest, SphereContourHasTheExpectedModelLength) {
-  scene_.pel.enabled = false;
+  scene_.lineType(LineType::Pel).enabled = false;
   // Perspective from d bounding radii: the silhouette circle has radius R·sqrt(1 - 1/d²).
   scene_.camera.view = OrbitView{20, 10, 4};
   RenderSession session;
@@ -135,7 +135,7 @@ TEST_F(PipelineTest, SphereContourHasTheExpectedModelLength) {
 }
 
 TEST_F(PipelineTest, LayersFollowTheLineTypesWithHiddenLayersBelow) {
-  scene_.meshContours.enabled = true;
+  scene_.lineType(LineType::MeshContour).enabled = true;
   RenderSession session;
   RenderResult r = session.render(scene_);
   ASSERT_EQ(r.drawing.layers.size(), 3u);
@@ -145,14 +145,14 @@ TEST_F(PipelineTest, LayersFollowTheLineTypesWithHiddenLayersBelow) {
   EXPECT_EQ(r.drawing.width, 256);
 
   scene_.output.hiddenLines = true;
-  scene_.meshContours.enabled = false;
+  scene_.lineType(LineType::MeshContour).enabled = false;
   r = session.render(scene_);
   std::vector<std::string> names;
   for (const auto& l : r.drawing.layers) names.push_back(l.name);
   EXPECT_EQ(names, (std::vector<std::string>{"pel hidden", "contours hidden", "pel", "contours"}));
-  EXPECT_EQ(r.drawing.layers[0].style.color, scene_.pel.hidden.color);
+  EXPECT_EQ(r.drawing.layers[0].style.color, scene_.lineType(LineType::Pel).hidden.color);
   EXPECT_TRUE(r.drawing.layers[0].style.dashed);
-  EXPECT_EQ(r.drawing.layers[3].style.width, scene_.contours.visible.width);
+  EXPECT_EQ(r.drawing.layers[3].style.width, scene_.lineType(LineType::Contour).visible.width);
 }
 
 TEST_F(PipelineTest, SessionCachesMeshGeometryAndBvh) {

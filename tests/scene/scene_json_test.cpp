@@ -94,11 +94,11 @@ Scene everyField() {
   dir.direction = {1, 0, 0};
   dir.region = SphereRegion{{0, 0, 0}, 1e-3};
   s.lights.auxiliary = {spot, point, dir};
-  s.pel = {false, {StrengthThreshold::Mode::Absolute, 0.123456789012345}, style("#102030", 2.5, 0.5, true),
+  s.lineType(LineType::Pel) = {false, {StrengthThreshold::Mode::Absolute, 0.123456789012345}, style("#102030", 2.5, 0.5, true),
            style("#a0b0c0", 0.4, 0.25, false)};
-  s.contours = {false, {StrengthThreshold::Mode::Percentile, 12.5}, style("#ff0000", 3, 0.75, true),
+  s.lineType(LineType::Contour) = {false, {StrengthThreshold::Mode::Percentile, 12.5}, style("#ff0000", 3, 0.75, true),
                 style("#00ff00", 0.6, 0.3, false)};
-  s.meshContours = {true, {StrengthThreshold::Mode::Absolute, 2}, style("#0000ff", 1.1, 0.9, true),
+  s.lineType(LineType::MeshContour) = {true, {StrengthThreshold::Mode::Absolute, 2}, style("#0000ff", 1.1, 0.9, true),
                     style("#123456", 0.7, 0.1, false)};
   s.output = {640, 480, Background::Transparent, true};
   s.visibility.offset = 0.25;
@@ -156,7 +156,7 @@ void expectSameScene(const Scene& a, const Scene& b) {
       EXPECT_EQ(std::get<VertexRegion>(x.region), std::get<VertexRegion>(y.region));
     }
   }
-  for (LineType t : kAllLineTypes) {
+  for (LineType t : sceneLineTypes()) {
     SCOPED_TRACE(toString(t));
     const LineTypeSettings &x = a.lineType(t), &y = b.lineType(t);
     EXPECT_EQ(x.enabled, y.enabled);
@@ -185,18 +185,18 @@ std::string withField(const std::string& object, const std::string& field) {
 
 TEST(SceneDefaults, ArtistFacingValues) {
   const Scene s;
-  EXPECT_TRUE(s.pel.enabled);
-  EXPECT_TRUE(s.contours.enabled);
-  EXPECT_FALSE(s.meshContours.enabled);
-  EXPECT_EQ(s.pel.threshold.mode, kDefaultPelThreshold.mode);
-  EXPECT_EQ(s.pel.threshold.value, kDefaultPelThreshold.value);
-  EXPECT_EQ(s.pel.visible.color, "#000000");
-  EXPECT_EQ(s.pel.visible.width, 1.2);
-  EXPECT_EQ(s.contours.visible.color, "#000000");
-  EXPECT_EQ(s.contours.visible.width, 1.8);
-  EXPECT_EQ(s.pel.hidden.color, "#9a9a9a");
-  EXPECT_TRUE(s.pel.hidden.dashed);
-  EXPECT_EQ(s.pel.hidden.width, 0.8);
+  EXPECT_TRUE(s.lineType(LineType::Pel).enabled);
+  EXPECT_TRUE(s.lineType(LineType::Contour).enabled);
+  EXPECT_FALSE(s.lineType(LineType::MeshContour).enabled);
+  EXPECT_EQ(s.lineType(LineType::Pel).threshold.mode, kDefaultPelThreshold.mode);
+  EXPECT_EQ(s.lineType(LineType::Pel).threshold.value, kDefaultPelThreshold.value);
+  EXPECT_EQ(s.lineType(LineType::Pel).visible.color, "#000000");
+  EXPECT_EQ(s.lineType(LineType::Pel).visible.width, 1.2);
+  EXPECT_EQ(s.lineType(LineType::Contour).visible.color, "#000000");
+  EXPECT_EQ(s.lineType(LineType::Contour).visible.width, 1.8);
+  EXPECT_EQ(s.lineType(LineType::Pel).hidden.color, "#9a9a9a");
+  EXPECT_TRUE(s.lineType(LineType::Pel).hidden.dashed);
+  EXPECT_EQ(s.lineType(LineType::Pel).hidden.width, 0.8);
   EXPECT_EQ(s.output.width, 1024);
   EXPECT_EQ(s.output.height, 1024);
   EXPECT_EQ(s.output.background, Background::White);
@@ -236,11 +236,11 @@ TEST(SceneJson, MissingKeysTakeDefaults) {
 
 TEST(SceneJson, ThresholdAcceptsStringsAndNumbers) {
   Scene s = fromJson(withField("lines", R"("pel": {"threshold": "p60"})"), "t.json");
-  EXPECT_EQ(s.pel.threshold.mode, StrengthThreshold::Mode::Percentile);
-  EXPECT_EQ(s.pel.threshold.value, 60);
+  EXPECT_EQ(s.lineType(LineType::Pel).threshold.mode, StrengthThreshold::Mode::Percentile);
+  EXPECT_EQ(s.lineType(LineType::Pel).threshold.value, 60);
   s = fromJson(withField("lines", R"("pel": {"threshold": 0.2})"), "t.json");
-  EXPECT_EQ(s.pel.threshold.mode, StrengthThreshold::Mode::Absolute);
-  EXPECT_EQ(s.pel.threshold.value, 0.2);
+  EXPECT_EQ(s.lineType(LineType::Pel).threshold.mode, StrengthThreshold::Mode::Absolute);
+  EXPECT_EQ(s.lineType(LineType::Pel).threshold.value, 0.2);
   expectInputError([] { fromJson(withField("lines", R"("pel": {"threshold": "pX"})"), "t.json"); },
                    {"t.json", "lines.pel.threshold"});
   expectInputError([] { fromJson(withField("lines", R"("pel": {"threshold": "p150"})"), "t.json"); },
@@ -385,8 +385,8 @@ TEST(SceneValidate, RejectsOutOfRangeValues) {
   rejects([](Scene& x) { x.output.width = 0; }, "output.width");
   rejects([](Scene& x) { x.camera.fovYDegrees = 0; }, "camera.fov");
   rejects([](Scene& x) { x.camera.view = LookAtView{{1, 1, 1}, {1, 1, 1}, {0, 1, 0}}; }, "camera.look_at");
-  rejects([](Scene& x) { x.pel.threshold.value = std::nan(""); }, "lines.pel.threshold");
-  rejects([](Scene& x) { x.contours.visible.opacity = 2; }, "lines.contours.visible.opacity");
+  rejects([](Scene& x) { x.lineType(LineType::Pel).threshold.value = std::nan(""); }, "lines.pel.threshold");
+  rejects([](Scene& x) { x.lineType(LineType::Contour).visible.opacity = 2; }, "lines.contours.visible.opacity");
   rejects([](Scene& x) { x.visibility.refinementSteps = -1; }, "visibility.refinement_steps");
   rejects([](Scene& x) { x.mesh.path.clear(); }, "mesh.path");
   rejects(

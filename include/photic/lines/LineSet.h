@@ -53,8 +53,11 @@ struct LineSet {
   double totalLength() const;  // working-space units
 };
 
-std::string toString(LineType type);               // "pel", "contours", "mesh-contours"
-LineType lineTypeFromString(const std::string& s);  // throws ParameterError
+inline constexpr int kLineTypeCount = int(LineType::GaussianCurvatureZero) + 1;
+
+std::string toString(LineType type);  // "pel", "contours", "mesh-contours", ...
+// Only the available types (extract.h) parse; throws ParameterError otherwise.
+LineType lineTypeFromString(const std::string& s);
 
 // Length of a polyline (including the closing segment of a loop).
 double polylineLength(const Polyline& line);

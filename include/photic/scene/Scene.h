@@ -4,6 +4,8 @@
 // pipeline (pipeline.h) maps the model-space parts into the mesh's normalised
 // working space, so a scene stays valid whatever normalisation the loader uses.
 #pragma once
+#include <array>
+#include <span>
 #include <string>
 #include <variant>
 #include <vector>
@@ -12,6 +14,7 @@
 #include "photic/lighting/Camera.h"
 #include "photic/lighting/lights.h"
 #include "photic/lines/LineSet.h"
+#include "photic/lines/extract.h"
 #include "photic/lines/strength.h"
 #include "photic/output/Drawing.h"
 #include "photic/output/writers.h"
@@ -103,7 +106,8 @@ struct Scene {
   SceneGeometry geometry;
   SceneCamera camera;
   SceneLights lights;
-  LineTypeSettings pel, contours, meshContours;
+  // Settings of every line type, indexed by LineType (see lineType()).
+  std::array<LineTypeSettings, kLineTypeCount> lines;
   SceneOutput output;
   VisibilityParameters visibility;
 
@@ -114,8 +118,9 @@ struct Scene {
   const LineTypeSettings& lineType(LineType type) const;
 };
 
-// The line types in drawing order (also the order of stats and SVG layers).
-inline constexpr LineType kAllLineTypes[] = {LineType::Pel, LineType::Contour, LineType::MeshContour};
+// The line types a scene offers, in drawing order (also the order of stats
+// and SVG layers): the available ones (lines/extract.h).
+inline std::span<const LineType> sceneLineTypes() { return availableLineTypes(); }
 
 // Checks ranges the type system cannot (sizes >= 1, finite numbers, fov in
 // (0,180), radii > 0, colours "#rrggbb", ...). Throws ParameterError whose

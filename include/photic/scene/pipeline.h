@@ -39,7 +39,7 @@ struct MeshSummary {
 struct RenderResult {
   Drawing drawing;
   MeshSummary mesh;
-  std::vector<LineTypeStats> lines;  // enabled types, in kAllLineTypes order
+  std::vector<LineTypeStats> lines;  // enabled types, in sceneLineTypes() order
   // Stage name → milliseconds, in the order the stages ran. Cached stages
   // report 0. Callers append their own (e.g. "svg", "png").
   std::vector<std::pair<std::string, double>> timingsMs;

@@ -12,7 +12,7 @@ PKGS=(
   libglfw3-dev libglm-dev libimgui-dev libegl-dev libgl1-mesa-dri mesa-utils xvfb xauth
   nlohmann-json3-dev libcli11-dev libembree-dev libcairo2-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libxml2-utils
+  libxml2-utils fonts-dejavu-core
 )
 missing=()
 for p in "${PKGS[@]}"; do

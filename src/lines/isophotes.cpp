@@ -1,0 +1,50 @@
+// Isophotes (SPEC 2 table; docs/feature-lines.md).
+#include "photic/lines/isophotes.h"
+
+#include <cmath>
+#include <vector>
+
+#include "../core/parallel.h"
+#include "photic/geometry/Geometry.h"
+#include "photic/lighting/illumination.h"
+#include "photic/lines/trace.h"
+
+namespace photic {
+
+LineSet isophotes(const Geometry& geometry, const Camera& camera, MainLight light, const std::vector<double>& levels) {
+  const std::size_t V = geometry.vertexCount();
+  // The same f the PEL stage differentiates, so the two line types agree on
+  // what "the illumination" is.
+  std::vector<double> f;
+  mainIllumination(camera, light, 1.0, geometry.mesh().positions, geometry.vertexNormals(), f);
+  const auto& op = geometry.vertexGradient();
+  std::vector<double> gradient(V);
+  detail::parallelFor(V, 2048, [&](std::size_t v) {
+    double gu, gw;
+    op.applyAt(f.data(), int(v), gu, gw);
+    gradient[v] = std::sqrt(gu * gu + gw * gw);
+  });
+
+  const auto& topo = geometry.topology();
+  const std::size_t E = topo.edgeCount();
+  LineSet out;
+  out.type = LineType::Isophote;
+  EdgeCrossings x;
+  x.t.resize(E);
+  x.gradientMagnitude.resize(E);
+  TraceWorkspace workspace;
+  for (const double c : levels) {
+    detail::parallelFor(E, 8192, [&](std::size_t e) {
+      const int a = topo.edgeVertices[e][0], b = topo.edgeVertices[e][1];
+      const float t = zeroCrossing(f[a] - c, f[b] - c);
+      x.t[e] = t;
+      x.gradientMagnitude[e] = t >= 0 ? float((1 - t) * gradient[a] + t * gradient[b]) : 0.f;
+    });
+    auto lines = traceEdgeCrossings(geometry, x, nullptr, nullptr, nullptr, &workspace);
+    for (auto& line : lines) out.lines.push_back(std::move(line));
+  }
+  out.candidates = out.lines.size();
+  return out;
+}
+
+}  // namespace photic

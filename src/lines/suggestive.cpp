@@ -1,0 +1,189 @@
+// Suggestive contours, suggestive highlights and principal highlights
+// (SPEC 2 table; definitions and trims in docs/feature-lines.md).
+//
+// Every directional derivative is the PEL recipe (SPEC 1.4, src/lines/pel.cpp):
+// the gradient operator turns a per-vertex field into a 2-vector in each
+// vertex frame, which is dotted with the direction expressed in the same frame.
+// The field differentiated is the view-dependent one sampled at the vertices
+// (κ_r computed with each vertex's own ŵ), so D_w κ_r is the total derivative
+// along w, the variation of w included, which is DeCarlo et al.'s D_w κ_r.
+#include "photic/lines/suggestive.h"
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "../core/parallel.h"
+#include "photic/geometry/Geometry.h"
+#include "photic/lines/trace.h"
+
+namespace photic {
+
+namespace {
+using detail::parallelFor;
+
+// Per-vertex view quantities in the vertex frame (u_v, w_v).
+struct ViewField {
+  std::vector<double> ndotv;
+  std::vector<double> wu, ww;         // ŵ (0, 0 where undefined)
+  std::vector<std::uint8_t> defined;  // ŵ exists: |w| > minSinTheta
+};
+
+ViewField viewField(const Geometry& geometry, const Camera& camera, double minSinTheta) {
+  const auto& P = geometry.mesh().positions;
+  const auto& N = geometry.vertexNormals();
+  const auto& frames = geometry.tangentFrames();
+  const std::size_t V = P.size();
+  ViewField F;
+  F.ndotv.resize(V);
+  F.wu.resize(V);
+  F.ww.resize(V);
+  F.defined.resize(V);
+  parallelFor(V, 4096, [&](std::size_t v) {
+    const Vec3 view = camera.toViewer(P[v]);
+    F.ndotv[v] = dot(N[v], view);
+    // The tangential part of v_p, in frame coordinates: w = v - (n·v) n.
+    const double a = dot(view, frames.u[v]), b = dot(view, frames.w[v]);
+    const double s = std::sqrt(a * a + b * b);
+    const bool ok = s > minSinTheta;
+    F.defined[v] = ok;
+    F.wu[v] = ok ? a / s : 0;
+    F.ww[v] = ok ? b / s : 0;
+  });
+  return F;
+}
+
+// A vertex's gradient reads its one ring, so a derivative at v is trusted
+// only when every vertex of the ring carries a valid input value.
+std::vector<std::uint8_t> ringValid(const Geometry& geometry, const std::vector<std::uint8_t>& valid) {
+  const auto& topo = geometry.topology();
+  std::vector<std::uint8_t> out(valid.size());
+  parallelFor(valid.size(), 4096, [&](std::size_t v) {
+    bool ok = valid[v] != 0;
+    for (int k = topo.vertexNeighborStart[v]; ok && k < topo.vertexNeighborStart[v + 1]; ++k)
+      ok = valid[topo.vertexNeighbors[k]] != 0;
+    out[v] = ok;
+  });
+  return out;
+}
+
+// out[v] = ∇x_v · (du_v, dw_v) where valid[v]; 0 elsewhere.
+void directional(const Geometry& geometry, const std::vector<double>& x, const std::vector<double>& du,
+                 const std::vector<double>& dw, const std::vector<std::uint8_t>& valid, std::vector<double>& out) {
+  const auto& op = geometry.vertexGradient();
+  out.resize(x.size());
+  parallelFor(x.size(), 2048, [&](std::size_t v) {
+    if (!valid[v]) {
+      out[v] = 0;
+      return;
+    }
+    double gu, gw;
+    op.applyAt(x.data(), int(v), gu, gw);
+    out[v] = gu * du[v] + gw * dw[v];
+  });
+}
+
+// The crossing test shared by the three line types: an edge keeps the zero
+// crossing of `zero` when both ends are valid and, at the crossing, the
+// interpolated `test` exceeds `cut` and the interpolated n·v exceeds
+// minNdotV. The stored density is the interpolated test × densityScale.
+struct EdgeRule {
+  const std::vector<double>& zero;
+  const std::vector<double>& test;
+  const std::vector<std::uint8_t>& valid;
+  const std::vector<double>& ndotv;
+  double cut, minNdotV, densityScale;
+};
+
+EdgeCrossings crossings(const Geometry& geometry, const EdgeRule& rule) {
+  const auto& topo = geometry.topology();
+  const std::size_t E = topo.edgeCount();
+  EdgeCrossings x;
+  x.t.resize(E);
+  x.gradientMagnitude.resize(E);
+  parallelFor(E, 8192, [&](std::size_t e) {
+    const int a = topo.edgeVertices[e][0], b = topo.edgeVertices[e][1];
+    float t = -1.f;
+    double q = 0;
+    if (rule.valid[a] && rule.valid[b]) {
+      t = zeroCrossing(rule.zero[a], rule.zero[b]);
+      if (t >= 0) {
+        q = (1 - t) * rule.test[a] + t * rule.test[b];
+        const double nv = (1 - t) * rule.ndotv[a] + t * rule.ndotv[b];
+        if (!(q > rule.cut && nv > rule.minNdotV)) t = -1.f;
+      }
+    }
+    x.t[e] = t;
+    x.gradientMagnitude[e] = t >= 0 ? float(q * rule.densityScale) : 0.f;
+  });
+  return x;
+}
+
+LineSet trace(const Geometry& geometry, LineType type, const EdgeCrossings& x, const SuggestiveParameters& params) {
+  LineSet out;
+  out.type = type;
+  out.lines = traceEdgeCrossings(geometry, x, &params.threshold, &out.threshold, &out.candidates);
+  return out;
+}
+
+// κ_r = 0 with sign · D_ŵ κ_r · h² > derivativeThreshold; sign = +1 gives
+// suggestive contours, -1 suggestive highlights (SPEC 2).
+LineSet radialCurvatureZeros(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params,
+                             double sign, LineType type) {
+  const std::size_t V = geometry.vertexCount();
+  const auto& C = geometry.curvatures();
+  const ViewField F = viewField(geometry, camera, params.minSinTheta);
+  // κ_r = II(ŵ, ŵ). Where ŵ is undefined the mean curvature (the average of
+  // II over all directions) stands in, so the gradient rows of neighbouring
+  // vertices read a finite value; those rows are not trusted anyway (ringValid).
+  std::vector<double> kr(V);
+  parallelFor(V, 4096, [&](std::size_t v) {
+    const double a = F.wu[v], b = F.ww[v];
+    kr[v] = F.defined[v] ? C.e[v] * a * a + 2 * C.f[v] * a * b + C.g[v] * b * b : 0.5 * (C.e[v] + C.g[v]);
+  });
+  const auto valid = ringValid(geometry, F.defined);
+  std::vector<double> dkr;
+  directional(geometry, kr, F.wu, F.ww, valid, dkr);
+  const double h = geometry.meanEdgeLength();
+  // The test field is sign · D_ŵ κ_r · h², compared with the threshold; a
+  // zero threshold still demands the strict sign of the definition.
+  std::vector<double> test(V);
+  parallelFor(V, 4096, [&](std::size_t v) { test[v] = sign * dkr[v] * h * h; });
+  const EdgeRule rule{kr, test, valid, F.ndotv, params.derivativeThreshold, params.minNdotV, 1.0 / h};
+  return trace(geometry, type, crossings(geometry, rule), params);
+}
+}  // namespace
+
+LineSet suggestiveContours(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params) {
+  return radialCurvatureZeros(geometry, camera, params, +1.0, LineType::SuggestiveContour);
+}
+
+LineSet suggestiveHighlights(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params) {
+  return radialCurvatureZeros(geometry, camera, params, -1.0, LineType::SuggestiveHighlight);
+}
+
+LineSet principalHighlights(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params) {
+  const std::size_t V = geometry.vertexCount();
+  const ViewField F = viewField(geometry, camera, params.minSinTheta);
+  // w' = n × ŵ in frame coordinates: with u × w = n, n × u = w and n × w = -u,
+  // so ŵ = (a, b) maps to (-b, a). It is a smooth field wherever ŵ is, so no
+  // per-edge sign fixing is needed (unlike t1 for apparent ridges).
+  std::vector<double> pu(V), pw(V);
+  parallelFor(V, 4096, [&](std::size_t v) {
+    pu[v] = -F.ww[v];
+    pw[v] = F.wu[v];
+  });
+  // n·v is defined everywhere; its derivative needs w' at the vertex, and the
+  // second derivative needs the first on the whole ring.
+  std::vector<double> d1, d2;
+  directional(geometry, F.ndotv, pu, pw, F.defined, d1);
+  const auto valid2 = ringValid(geometry, F.defined);
+  directional(geometry, d1, pu, pw, valid2, d2);
+  const double h = geometry.meanEdgeLength();
+  std::vector<double> test(V);
+  parallelFor(V, 4096, [&](std::size_t v) { test[v] = -d2[v] * h * h; });
+  const EdgeRule rule{d1, test, valid2, F.ndotv, params.highlightThreshold, params.minNdotV, 1.0 / h};
+  return trace(geometry, LineType::PrincipalHighlight, crossings(geometry, rule), params);
+}
+
+}  // namespace photic

@@ -32,7 +32,7 @@ struct Once {
 
 struct Geometry::Cache {
   Once topologyOnce, faceOnce, rawNormalOnce, normalOnce, frameOnce, areaOnce, gradientOnce, boundsOnce,
-      curvatureOnce;
+      curvatureOnce, curvatureDerivativeOnce;
   MeshTopology topology;
   std::vector<Vec3> faceNormals;
   std::vector<double> faceAreas;
@@ -42,6 +42,7 @@ struct Geometry::Cache {
   std::vector<double> vertexAreas;
   VertexGradientOperator gradient;
   Curvatures curvatures;
+  CurvatureDerivatives curvatureDerivatives;
   double meanEdge = 0, radius = 0;
   Vec3 center;
 };
@@ -181,6 +182,14 @@ const Curvatures& Geometry::curvatures() const {
                                                     tangentFrames(), cornerAreas(), vertexAreas());
   });
   return cache_->curvatures;
+}
+
+const CurvatureDerivatives& Geometry::curvatureDerivatives() const {
+  cache_->curvatureDerivativeOnce([&] {
+    cache_->curvatureDerivatives = detail::estimateCurvatureDerivatives(
+        mesh_, topology(), faceNormals(), vertexNormals(), tangentFrames(), cornerAreas(), vertexAreas(), curvatures());
+  });
+  return cache_->curvatureDerivatives;
 }
 
 namespace {

@@ -30,6 +30,15 @@ Curvatures estimateCurvatures(const TriMesh& mesh, const MeshTopology& topo, con
                               const std::vector<std::array<double, 3>>& cornerAreas,
                               const std::vector<double>& vertexAreas);
 
+// Rusinkiewicz 2004 per-vertex curvature derivative tensor of `curvatures`
+// (given in `frames`), curvature.h.
+CurvatureDerivatives estimateCurvatureDerivatives(const TriMesh& mesh, const MeshTopology& topo,
+                                                  const std::vector<Vec3>& faceNormals,
+                                                  const std::vector<Vec3>& vertexNormals, const TangentFrames& frames,
+                                                  const std::vector<std::array<double, 3>>& cornerAreas,
+                                                  const std::vector<double>& vertexAreas,
+                                                  const Curvatures& curvatures);
+
 // SPEC 1.5 bilateral filter of the normal field over Euclidean balls of `radius`
 // grown through mesh neighbours.
 std::vector<Vec3> bilateralSmoothNormals(const TriMesh& mesh, const MeshTopology& topo,

@@ -142,7 +142,7 @@ LineSet apparentRidges(const Geometry& geometry, const Camera& camera, const App
 
   const auto& topo = geometry.topology();
   const std::size_t E = topo.edgeCount();
-  const double h = geometry.meanEdgeLength();
+  const double h = geometry.featureSize();
   // If t1 turns by more than 60° along an edge the direction field is not
   // resolved there (near points where q1 ≈ q2) and no orientation is right.
   constexpr double kMinAlignment = 0.5;

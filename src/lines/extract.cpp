@@ -4,13 +4,58 @@
 #include <string>
 
 #include "photic/core/error.h"
+#include "photic/lines/apparent_ridges.h"
 #include "photic/lines/contours.h"
+#include "photic/lines/isophotes.h"
+#include "photic/lines/mesh_features.h"
+#include "photic/lines/ridges.h"
+#include "photic/lines/suggestive.h"
 
 namespace photic {
 
 namespace {
-constexpr LineType kAvailable[] = {LineType::Pel, LineType::Contour, LineType::MeshContour};
+// Ridge trim: κ·h = 0.02 is a radius of curvature of 50 edges, which keeps
+// the shape's ridges and drops the scanner's ripples (docs/feature-lines.md).
+constexpr double kDefaultRidgeTrim = 0.02;
+constexpr double kDefaultCreaseDegrees = 30.0;
+
+constexpr LineType kAvailable[] = {
+    LineType::Isophote,      LineType::MeanCurvatureZero,   LineType::GaussianCurvatureZero,
+    LineType::Ridge,         LineType::Valley,              LineType::Crease,
+    LineType::SuggestiveHighlight, LineType::PrincipalHighlight, LineType::ApparentRidge,
+    LineType::SuggestiveContour,   LineType::Pel,           LineType::Boundary,
+    LineType::MeshContour,   LineType::Contour};
+
+struct TrimInfo {
+  LineType type;
+  double value;
+  const char* meaning;
+};
+// Defaults as the line functions define them (their headers explain the units).
+constexpr TrimInfo kTrims[] = {
+    {LineType::SuggestiveContour, SuggestiveParameters{}.derivativeThreshold,
+     "minimum D_w k_r / |w| x h^2 (h = mean edge length)"},
+    {LineType::SuggestiveHighlight, SuggestiveParameters{}.derivativeThreshold,
+     "minimum -D_w k_r / |w| x h^2 (h = mean edge length)"},
+    {LineType::PrincipalHighlight, SuggestiveParameters{}.highlightThreshold,
+     "minimum -D_w'D_w'(n.v) x h^2 (h = mean edge length)"},
+    {LineType::ApparentRidge, ApparentRidgeParameters{}.curvatureThreshold,
+     "minimum view-dependent curvature q1 x h (h = mean edge length)"},
+    {LineType::Ridge, kDefaultRidgeTrim, "minimum k_max x h (h = mean edge length)"},
+    {LineType::Valley, kDefaultRidgeTrim, "minimum -k_min x h (h = mean edge length)"},
+    {LineType::Crease, kDefaultCreaseDegrees, "minimum dihedral angle between the faces, degrees (0..180)"},
+};
+
+const TrimInfo* trimInfo(LineType type) {
+  for (const auto& t : kTrims)
+    if (t.type == type) return &t;
+  return nullptr;
+}
 }  // namespace
+
+bool hasTrim(LineType type) { return trimInfo(type) != nullptr; }
+double defaultTrim(LineType type) { return hasTrim(type) ? trimInfo(type)->value : 0.0; }
+const char* trimMeaning(LineType type) { return hasTrim(type) ? trimInfo(type)->meaning : ""; }
 
 std::span<const LineType> availableLineTypes() { return kAvailable; }
 
@@ -30,6 +75,36 @@ LineSet extractLines(LineType type, const Geometry& geometry, const PreparedLigh
     }
     case LineType::Contour: out = smoothContours(geometry, camera); break;
     case LineType::MeshContour: out = meshContours(geometry, camera); break;
+    case LineType::SuggestiveContour:
+    case LineType::SuggestiveHighlight:
+    case LineType::PrincipalHighlight: {
+      SuggestiveParameters p;
+      p.derivativeThreshold = p.highlightThreshold = params.trim;
+      out = type == LineType::SuggestiveContour     ? suggestiveContours(geometry, camera, p)
+            : type == LineType::SuggestiveHighlight ? suggestiveHighlights(geometry, camera, p)
+                                                    : principalHighlights(geometry, camera, p);
+      break;
+    }
+    case LineType::ApparentRidge: {
+      ApparentRidgeParameters p;
+      p.curvatureThreshold = params.trim;
+      out = apparentRidges(geometry, camera, p);
+      break;
+    }
+    case LineType::Boundary: out = boundaries(geometry); break;
+    case LineType::Crease: out = creases(geometry, params.trim); break;
+    case LineType::Ridge:
+    case LineType::Valley: {
+      RidgeParameters p;
+      p.trim = params.trim;
+      out = type == LineType::Ridge ? ridges(geometry, p) : valleys(geometry, p);
+      break;
+    }
+    case LineType::MeanCurvatureZero: out = meanCurvatureZeros(geometry); break;
+    case LineType::GaussianCurvatureZero: out = gaussianCurvatureZeros(geometry); break;
+    case LineType::Isophote:
+      out = isophotes(geometry, camera, lights.rig.main, params.levels.empty() ? defaultIsophoteLevels() : params.levels);
+      break;
     default: throw ParameterError("line type '" + toString(type) + "' cannot be drawn yet");
   }
   out.candidates = out.lines.size();

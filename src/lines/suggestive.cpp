@@ -144,7 +144,7 @@ LineSet radialCurvatureZeros(const Geometry& geometry, const Camera& camera, con
   const auto valid = ringValid(geometry, F.defined);
   std::vector<double> dkr;
   directional(geometry, kr, F.wu, F.ww, valid, dkr);
-  const double h = geometry.meanEdgeLength();
+  const double h = geometry.featureSize();
   // The test field is sign · D_ŵ κ_r · h², compared with the threshold; a
   // zero threshold still demands the strict sign of the definition.
   std::vector<double> test(V);
@@ -179,7 +179,7 @@ LineSet principalHighlights(const Geometry& geometry, const Camera& camera, cons
   directional(geometry, F.ndotv, pu, pw, F.defined, d1);
   const auto valid2 = ringValid(geometry, F.defined);
   directional(geometry, d1, pu, pw, valid2, d2);
-  const double h = geometry.meanEdgeLength();
+  const double h = geometry.featureSize();
   std::vector<double> test(V);
   parallelFor(V, 4096, [&](std::size_t v) { test[v] = -d2[v] * h * h; });
   const EdgeRule rule{d1, test, valid2, F.ndotv, params.highlightThreshold, params.minNdotV, 1.0 / h};

@@ -48,6 +48,15 @@ void validateDrawing(const Drawing& drawing) {
   if (drawing.width < 1 || drawing.height < 1)
     throw ParameterError("drawing size " + std::to_string(drawing.width) + "x" +
                          std::to_string(drawing.height) + ": width and height must be at least 1");
+  if (drawing.underlay) {
+    const RasterImage& u = *drawing.underlay;
+    if (u.width < 1 || u.height < 1)
+      throw ParameterError("underlay size " + std::to_string(u.width) + "x" + std::to_string(u.height) +
+                           ": width and height must be at least 1");
+    if (u.rgba.size() != static_cast<std::size_t>(u.width) * u.height * 4)
+      throw ParameterError("underlay of " + std::to_string(u.width) + "x" + std::to_string(u.height) +
+                           " pixels holds " + std::to_string(u.rgba.size()) + " bytes instead of 4 per pixel");
+  }
   for (const DrawingLayer& layer : drawing.layers) {
     const std::string where = "layer '" + layer.name + "': ";
     try {

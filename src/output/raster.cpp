@@ -1,5 +1,6 @@
 #include <cairo.h>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -157,6 +158,47 @@ std::string pngStructureProblem(const std::string& path) {
   }
 }
 
+void checkImage(const RasterImage& image);
+
+// Paints the straight-alpha underlay over what is there, stretched over the
+// whole drawing. At equal sizes the nearest filter maps every pixel onto
+// itself, so shading and lines register exactly and nothing is resampled.
+void paintUnderlay(cairo_t* cr, const RasterImage& underlay, int width, int height) {
+  checkImage(underlay);
+  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
+      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, underlay.width, underlay.height));
+  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS)
+    throw ParameterError(std::string("underlay could not be prepared: ") +
+                         cairo_status_to_string(cairo_surface_status(surface.get())));
+  cairo_surface_flush(surface.get());
+  unsigned char* data = cairo_image_surface_get_data(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
+  const std::uint8_t* in = underlay.rgba.data();
+  const auto premultiply = [](std::uint32_t v, std::uint32_t a) { return (v * a + 127) / 255; };
+  for (int y = 0; y < underlay.height; ++y) {
+    unsigned char* row = data + static_cast<std::ptrdiff_t>(y) * stride;
+    for (int x = 0; x < underlay.width; ++x, in += 4) {
+      const std::uint32_t a = in[3];
+      const std::uint32_t px = (a << 24) | (premultiply(in[0], a) << 16) | (premultiply(in[1], a) << 8) |
+                               premultiply(in[2], a);
+      std::memcpy(row + 4 * x, &px, 4);
+    }
+  }
+  cairo_surface_mark_dirty(surface.get());
+
+  cairo_save(cr);
+  const bool sameSize = underlay.width == width && underlay.height == height;
+  cairo_scale(cr, static_cast<double>(width) / underlay.width, static_cast<double>(height) / underlay.height);
+  cairo_set_source_surface(cr, surface.get(), 0, 0);
+  cairo_pattern_t* pattern = cairo_get_source(cr);
+  cairo_pattern_set_filter(pattern, sameSize ? CAIRO_FILTER_NEAREST : CAIRO_FILTER_GOOD);
+  // Without padding a stretched image fades toward transparent at its border.
+  cairo_pattern_set_extend(pattern, CAIRO_EXTEND_PAD);
+  cairo_rectangle(cr, 0, 0, underlay.width, underlay.height);
+  cairo_fill(cr);
+  cairo_restore(cr);
+}
+
 void checkImage(const RasterImage& image) {
   if (image.width < 1 || image.height < 1 || image.width > kMaxRasterSide || image.height > kMaxRasterSide)
     throw ParameterError("image size " + std::to_string(image.width) + "x" + std::to_string(image.height) +
@@ -185,6 +227,7 @@ RasterImage rasterize(const Drawing& drawing, Background background) {
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
+  if (drawing.underlay) paintUnderlay(cr, *drawing.underlay, drawing.width, drawing.height);
   cairo_set_antialias(cr, CAIRO_ANTIALIAS_GRAY);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
@@ -230,6 +273,22 @@ void writePng(const RasterImage& image, const std::string& path) {
     const bool closed = out->close();
     if (!written || !closed) throw std::runtime_error("cannot write PNG (" + out->geterror() + ")");
   });
+}
+
+std::vector<std::uint8_t> encodePng(const RasterImage& image) {
+  checkImage(image);
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput proxy(bytes);
+  auto out = OIIO::ImageOutput::create("png");
+  if (!out) throw std::runtime_error("no PNG encoder (" + OIIO::geterror() + ")");
+  OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:UnassociatedAlpha", 1);  // as writePng: the bytes are straight alpha
+  if (!out->set_ioproxy(&proxy) || !out->open("memory.png", spec))
+    throw std::runtime_error("cannot encode PNG (" + out->geterror() + ")");
+  const bool written = out->write_image(OIIO::TypeDesc::UINT8, image.rgba.data());
+  const bool closed = out->close();
+  if (!written || !closed) throw std::runtime_error("cannot encode PNG (" + out->geterror() + ")");
+  return {bytes.begin(), bytes.end()};
 }
 
 void writePng(const Drawing& drawing, const std::string& path, Background background) {

@@ -1,8 +1,10 @@
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "photic/core/atomic_file.h"
 #include "photic/output/writers.h"
@@ -77,6 +79,38 @@ std::string hexColor(const std::string& color) {
   return out;
 }
 
+// RFC 4648 base64 with padding and no line breaks (a data URI allows none).
+void appendBase64(std::string& out, const std::vector<std::uint8_t>& bytes) {
+  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  out.reserve(out.size() + (bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 3 <= bytes.size(); i += 3) {
+    const std::uint32_t v = (std::uint32_t{bytes[i]} << 16) | (std::uint32_t{bytes[i + 1]} << 8) | bytes[i + 2];
+    for (int k = 3; k >= 0; --k) out += alphabet[(v >> (6 * k)) & 63];
+  }
+  const std::size_t rest = bytes.size() - i;
+  if (rest == 0) return;
+  std::uint32_t v = std::uint32_t{bytes[i]} << 16;
+  if (rest == 2) v |= std::uint32_t{bytes[i + 1]} << 8;
+  out += alphabet[(v >> 18) & 63];
+  out += alphabet[(v >> 12) & 63];
+  out += rest == 2 ? alphabet[(v >> 6) & 63] : '=';
+  out += '=';
+}
+
+// The underlay as the bottom layer, stretched over the viewBox like the PNG
+// writer stretches it. It is locked (sodipodi:insensitive) so that selecting
+// lines in Inkscape does not grab the picture below them.
+void appendShadingLayer(std::string& out, const RasterImage& underlay, const std::string& w,
+                        const std::string& h, std::set<std::string>& usedIds) {
+  out += "  <g inkscape:groupmode=\"layer\" inkscape:label=\"shading\" id=\"" + layerId("shading", usedIds) +
+         "\" sodipodi:insensitive=\"true\">\n";
+  out += "    <image x=\"0\" y=\"0\" width=\"" + w + "\" height=\"" + h +
+         "\" preserveAspectRatio=\"none\" xlink:href=\"data:image/png;base64,";
+  appendBase64(out, encodePng(underlay));
+  out += "\"/>\n  </g>\n";
+}
+
 void appendLayer(std::string& out, const DrawingLayer& layer, std::set<std::string>& usedIds) {
   const LineStyle& style = layer.style;
   out += "  <g inkscape:groupmode=\"layer\" inkscape:label=\"" + escapeXml(layer.name) + "\" id=\"" +
@@ -112,9 +146,14 @@ std::string svgDocument(const Drawing& drawing) {
   std::string out;
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n";
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" "
-         "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" version=\"1.1\" width=\"" +
-         w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h + "\">\n";
+         "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" ";
+  // Declared only when used, so drawings without an underlay keep their bytes.
+  if (drawing.underlay)
+    out += "xmlns:sodipodi=\"http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd\" "
+           "xmlns:xlink=\"http://www.w3.org/1999/xlink\" ";
+  out += "version=\"1.1\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h + "\">\n";
   std::set<std::string> usedIds;
+  if (drawing.underlay) appendShadingLayer(out, *drawing.underlay, w, h, usedIds);
   for (const DrawingLayer& layer : drawing.layers) appendLayer(out, layer, usedIds);
   out += "</svg>\n";
   return out;

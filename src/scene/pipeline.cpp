@@ -254,6 +254,8 @@ RenderResult RenderSession::render(const Scene& scene) {
     result.addTiming(toString(type), timed([&] {
       LineParameters params;
       params.threshold = settings.threshold;
+      params.trim = settings.trim;
+      params.levels = settings.levels;
       st.lines = extractLines(type, geometry, s.prepared, camera, params, &s.workspace);
       st.stats.candidates = st.lines.candidates;
       st.stats.threshold = st.lines.threshold;

@@ -87,20 +87,31 @@ void validateLight(const SceneLight& l, const std::string& field) {
 }  // namespace
 
 Scene::Scene() {
-  for (LineTypeSettings& l : lines) {
-    l.enabled = false;
-    l.visible = style("#000000", 1.2, false);
-    l.hidden = hiddenStyle();
+  // Colours follow the dissertation's comparison figures: PELs black,
+  // contours blue, suggestive contours red, ridges and valleys cyan.
+  struct Default {
+    LineType type;
+    const char* color;
+    double width;
+  };
+  constexpr Default defaults[] = {
+      {LineType::Pel, "#000000", 1.2},           {LineType::Contour, "#1f3fbf", 1.8},
+      {LineType::MeshContour, "#1f3fbf", 1.8},   {LineType::SuggestiveContour, "#d02020", 1.4},
+      {LineType::SuggestiveHighlight, "#e08a00", 1.2}, {LineType::PrincipalHighlight, "#8a5a00", 1.2},
+      {LineType::ApparentRidge, "#7a1fa2", 1.4}, {LineType::Isophote, "#6a6a6a", 1.0},
+      {LineType::Ridge, "#00a8c0", 1.2},         {LineType::Valley, "#00a8c0", 1.2},
+      {LineType::Boundary, "#000000", 1.6},      {LineType::Crease, "#2a2a2a", 1.2},
+      {LineType::MeanCurvatureZero, "#2f8f2f", 1.0}, {LineType::GaussianCurvatureZero, "#8f8f2f", 1.0},
+  };
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    lines[i].visible = style("#000000", 1.2, false);
+    lines[i].hidden = hiddenStyle();
+    lines[i].trim = defaultTrim(LineType(i));
   }
-  LineTypeSettings& pel = lineType(LineType::Pel);
-  pel.enabled = true;
-  pel.threshold = kDefaultPelThreshold;
-
-  LineTypeSettings& contours = lineType(LineType::Contour);
-  contours.enabled = true;
-  contours.visible = style("#000000", 1.8, false);
-
-  lineType(LineType::MeshContour).visible = style("#000000", 1.8, false);
+  for (const Default& d : defaults) lineType(d.type).visible = style(d.color, d.width, false);
+  lineType(LineType::Pel).enabled = true;
+  lineType(LineType::Pel).threshold = kDefaultPelThreshold;
+  lineType(LineType::Contour).enabled = true;
 }
 
 LineTypeSettings& Scene::lineType(LineType type) { return lines[std::size_t(type)]; }
@@ -139,6 +150,8 @@ void validateScene(const Scene& s) {
     const std::string field = "lines." + toString(t);
     const LineTypeSettings& l = s.lineType(t);
     validateThreshold(l.threshold, field + ".threshold");
+    requireFinite(l.trim, field + ".trim");
+    for (double level : l.levels) requireFinite(level, field + ".levels");
     validateStyle(l.visible, field + ".visible");
     validateStyle(l.hidden, field + ".hidden");
   }

@@ -60,6 +60,13 @@ class Reader {
       out = v->get<std::string>();
     }
   }
+  void numbers(const char* key, std::vector<double>& out) {
+    if (const json* v = find(key)) {
+      if (!v->is_array()) fail(field(key) + " must be an array of numbers");
+      out.clear();
+      for (std::size_t i = 0; i < v->size(); ++i) out.push_back(toNumber((*v)[i], field(key) + "[" + std::to_string(i) + "]"));
+    }
+  }
   void vec3(const char* key, Vec3& out) {
     if (const json* v = find(key)) {
       if (!v->is_array() || v->size() != 3) fail(field(key) + " must be an array of 3 numbers");
@@ -138,11 +145,16 @@ void readStyle(Reader& parent, const char* key, LineStyle& s) {
   r.finish();
 }
 
-void readLineType(Reader& parent, const char* key, LineTypeSettings& l) {
+void readLineType(Reader& parent, LineType type, LineTypeSettings& l) {
+  const std::string name = toString(type);
+  const char* key = name.c_str();
   const json* j = parent.find(key);
   if (!j) return;
   Reader r(*j, parent.field(key), parent.file());
   r.boolean("enabled", l.enabled);
+  // Only the types that have a trim or levels accept those keys.
+  if (hasTrim(type)) r.number("trim", l.trim);
+  if (type == LineType::Isophote) r.numbers("levels", l.levels);
   if (const json* t = r.find("threshold")) {
     const std::string name = r.field("threshold");
     if (t->is_number()) {
@@ -270,7 +282,7 @@ Scene readScene(const json& root, const std::string& file, const std::string& ba
   readLights(r, s.lights);
   if (const json* l = r.find("lines")) {
     Reader rl(*l, "lines", file);
-    for (LineType t : sceneLineTypes()) readLineType(rl, toString(t).c_str(), s.lineType(t));
+    for (LineType t : sceneLineTypes()) readLineType(rl, t, s.lineType(t));
     rl.finish();
   }
   if (const json* o = r.find("output")) {
@@ -403,10 +415,13 @@ std::string toJson(const Scene& s, const std::string& baseDir) {
   ojson lines;
   for (LineType t : sceneLineTypes()) {
     const LineTypeSettings& l = s.lineType(t);
-    lines[toString(t)] = {{"enabled", l.enabled},
-                          {"threshold", toString(l.threshold)},
-                          {"visible", style(l.visible)},
-                          {"hidden", style(l.hidden)}};
+    ojson& entry = lines[toString(t)];
+    entry = {{"enabled", l.enabled},
+             {"threshold", toString(l.threshold)},
+             {"visible", style(l.visible)},
+             {"hidden", style(l.hidden)}};
+    if (hasTrim(t)) entry["trim"] = l.trim;
+    if (t == LineType::Isophote) entry["levels"] = l.levels;
   }
   j["lines"] = lines;
   j["output"] = {{"width", s.output.width},

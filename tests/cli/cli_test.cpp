@@ -104,11 +104,13 @@ const char* kOctahedron =
     "v 1 0 0\nv -1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nv 0 0 -1\n"
     "f 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\nf 1 4 6\n";
 
+// Pixels clearly inked over the white background (coloured lines included:
+// the default contour blue has luminance 95).
 std::size_t darkPixels(const photic::RasterImage& img) {
   std::size_t n = 0;
   for (std::size_t i = 0; i + 3 < img.rgba.size(); i += 4) {
     const int lum = (img.rgba[i] + img.rgba[i + 1] + img.rgba[i + 2]) / 3;
-    if (img.rgba[i + 3] > 128 && lum < 128) ++n;
+    if (img.rgba[i + 3] > 128 && lum < 160) ++n;
   }
   return n;
 }
@@ -225,7 +227,7 @@ TEST_F(Cli, BadFlagValuesAreUsageErrors) {
       {"--view 0,0 --eye 1,2,3", "--eye"},
       {"--eye 1,2", "--eye"},
       {"--target 0,0,0", "--target"},
-      {"--lines pel,ridges", "--lines"},
+      {"--lines pel,wiggles", "--lines"},
       {"--background black", "--background"},
       {"--threads 0", "--threads"},
       {"--smooth-normals=-1", "--smooth-normals"},

@@ -140,8 +140,9 @@ TEST_F(PipelineTest, LayersFollowTheLineTypesWithHiddenLayersBelow) {
   RenderResult r = session.render(scene_);
   ASSERT_EQ(r.drawing.layers.size(), 3u);
   EXPECT_EQ(r.drawing.layers[0].name, "pel");
-  EXPECT_EQ(r.drawing.layers[1].name, "contours");
-  EXPECT_EQ(r.drawing.layers[2].name, "mesh-contours");
+  // Contours are drawn last, on top of everything else.
+  EXPECT_EQ(r.drawing.layers[1].name, "mesh-contours");
+  EXPECT_EQ(r.drawing.layers[2].name, "contours");
   EXPECT_EQ(r.drawing.width, 256);
 
   scene_.output.hiddenLines = true;

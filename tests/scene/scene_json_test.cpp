@@ -94,12 +94,15 @@ Scene everyField() {
   dir.direction = {1, 0, 0};
   dir.region = SphereRegion{{0, 0, 0}, 1e-3};
   s.lights.auxiliary = {spot, point, dir};
-  s.lineType(LineType::Pel) = {false, {StrengthThreshold::Mode::Absolute, 0.123456789012345}, style("#102030", 2.5, 0.5, true),
-           style("#a0b0c0", 0.4, 0.25, false)};
-  s.lineType(LineType::Contour) = {false, {StrengthThreshold::Mode::Percentile, 12.5}, style("#ff0000", 3, 0.75, true),
-                style("#00ff00", 0.6, 0.3, false)};
-  s.lineType(LineType::MeshContour) = {true, {StrengthThreshold::Mode::Absolute, 2}, style("#0000ff", 1.1, 0.9, true),
-                    style("#123456", 0.7, 0.1, false)};
+  s.lineType(LineType::Pel) = {false, {StrengthThreshold::Mode::Absolute, 0.123456789012345}, 0, {},
+                               style("#102030", 2.5, 0.5, true), style("#a0b0c0", 0.4, 0.25, false)};
+  s.lineType(LineType::Contour) = {false, {StrengthThreshold::Mode::Percentile, 12.5}, 0, {},
+                                   style("#ff0000", 3, 0.75, true), style("#00ff00", 0.6, 0.3, false)};
+  s.lineType(LineType::MeshContour) = {true, {StrengthThreshold::Mode::Absolute, 2}, 0, {},
+                                       style("#0000ff", 1.1, 0.9, true), style("#123456", 0.7, 0.1, false)};
+  s.lineType(LineType::SuggestiveContour).enabled = true;
+  s.lineType(LineType::SuggestiveContour).trim = 0.0025;
+  s.lineType(LineType::Isophote).levels = {0.1, 0.35, 0.9};
   s.output = {640, 480, Background::Transparent, true};
   s.visibility.offset = 0.25;
   s.visibility.contourOffset = 1.75;
@@ -192,7 +195,9 @@ TEST(SceneDefaults, ArtistFacingValues) {
   EXPECT_EQ(s.lineType(LineType::Pel).threshold.value, kDefaultPelThreshold.value);
   EXPECT_EQ(s.lineType(LineType::Pel).visible.color, "#000000");
   EXPECT_EQ(s.lineType(LineType::Pel).visible.width, 1.2);
-  EXPECT_EQ(s.lineType(LineType::Contour).visible.color, "#000000");
+  EXPECT_EQ(s.lineType(LineType::Contour).visible.color, "#1f3fbf");  // dissertation: contours blue
+  EXPECT_EQ(s.lineType(LineType::SuggestiveContour).visible.color, "#d02020");
+  EXPECT_EQ(s.lineType(LineType::Ridge).visible.color, "#00a8c0");
   EXPECT_EQ(s.lineType(LineType::Contour).visible.width, 1.8);
   EXPECT_EQ(s.lineType(LineType::Pel).hidden.color, "#9a9a9a");
   EXPECT_TRUE(s.lineType(LineType::Pel).hidden.dashed);

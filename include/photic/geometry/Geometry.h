@@ -80,8 +80,14 @@ class Geometry {
   const VertexGradientOperator& vertexGradient() const;
   // Shape operator, principal curvatures and directions per vertex (curvature.h).
   const Curvatures& curvatures() const;
+  // Derivative tensor of curvatures() per vertex (curvature.h).
+  const CurvatureDerivatives& curvatureDerivatives() const;
 
   double meanEdgeLength() const;
+  // The length every line trim is scaled by (docs/feature-lines.md): the mean
+  // edge length, as rtsc's feature size approximates the median edge length.
+  // Trims thus count per edge, the way rtsc users know them.
+  double featureSize() const { return meanEdgeLength(); }
   // Radius of the bounding sphere around the bounding-box centre.
   double boundingRadius() const;
   Vec3 boundingCenter() const;

@@ -2,6 +2,7 @@
 // the scene never switch over line types themselves.
 #pragma once
 #include <span>
+#include <vector>
 
 #include "photic/lighting/Camera.h"
 #include "photic/lighting/illumination.h"
@@ -13,11 +14,19 @@ namespace photic {
 
 class Geometry;
 
-// Parameters of one extraction. `threshold` applies to every type; the rest
-// only to the types named.
+// Parameters of one extraction. `threshold` (on strength) applies to every
+// type; `trim` is the one type-specific trim a type has (hasTrim), with the
+// meaning trimMeaning gives (docs/feature-lines.md); `levels` are the
+// isophote levels.
 struct LineParameters {
   StrengthThreshold threshold{StrengthThreshold::Mode::Absolute, 0.0};
+  double trim = 0;
+  std::vector<double> levels;
 };
+
+bool hasTrim(LineType type);
+double defaultTrim(LineType type);
+const char* trimMeaning(LineType type);  // one line for --help and the docs
 
 // The line types that can be extracted, in drawing order (later types are
 // drawn on top). Only these are offered on the command line and in scenes.

@@ -19,7 +19,7 @@ namespace photic {
 class Geometry;
 
 // The feature size h every trim below is measured in is the mesh's mean edge
-// length (Geometry::meanEdgeLength()). The trims therefore count in "per edge":
+// length (Geometry::featureSize()). The trims therefore count in "per edge":
 // refining a mesh by 2 at fixed shape asks for thresholds 4× smaller to keep
 // the same lines.
 struct SuggestiveParameters {

@@ -1,7 +1,10 @@
 // The 2D drawing every output writer reads: named layers of styled polylines
-// in pixel coordinates (origin top-left, y down). The SVG and the PNG are both
-// drawn from this one struct, so they always agree.
+// in pixel coordinates (origin top-left, y down), over an optional raster
+// underlay (a shaded render). The SVG and the PNG are both drawn from this one
+// struct, so they always agree.
 #pragma once
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,8 +32,18 @@ struct DrawingLayer {
   std::vector<Polyline2D> polylines;
 };
 
+// 8-bit RGBA, row-major from the top-left, straight (not premultiplied) alpha.
+struct RasterImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;
+};
+
 struct Drawing {
   int width = 1024, height = 1024;
+  // Drawn below every layer, stretched over the drawing's width × height (at
+  // the same size it maps pixel to pixel). The SVG gets it as its own bottom
+  // layer "shading".
+  std::optional<RasterImage> underlay;
   std::vector<DrawingLayer> layers;  // drawn in order: later layers on top
 };
 
@@ -48,7 +61,8 @@ struct DashPattern { double on = 0, off = 0; };
 DashPattern dashPattern(const LineStyle& style);
 
 // What every writer relies on: size >= 1, valid colours, finite widths >= 0,
-// opacities in [0,1], finite points. Throws ParameterError naming the layer.
+// opacities in [0,1], finite points, an underlay (if any) of size >= 1 holding
+// 4 bytes per pixel. Throws ParameterError naming the layer or the underlay.
 void validateDrawing(const Drawing& drawing);
 
 }  // namespace photic

@@ -11,20 +11,19 @@ namespace photic {
 // SVG 1.1: one <g> per layer (inkscape:groupmode="layer", inkscape:label),
 // stroke colour/width/opacity on the group, <polyline>/<polygon> elements,
 // viewBox "0 0 width height". Coordinates are printed with a fixed number of
-// decimals so the same drawing always gives the same bytes.
+// decimals so the same drawing always gives the same bytes. An underlay
+// becomes a bottom layer "shading" holding one <image> (base64 PNG data URI).
 std::string svgDocument(const Drawing& drawing);
 void writeSvg(const Drawing& drawing, const std::string& path);
 
 enum class Background { White, Transparent };
 
-// 8-bit RGBA, row-major from the top-left, straight (not premultiplied) alpha.
-struct RasterImage {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgba;
-};
-
-// Anti-aliased rendering of the drawing (round caps and joins) with cairo.
+// Anti-aliased rendering of the drawing (round caps and joins) with cairo:
+// background, then the underlay, then the layers.
 RasterImage rasterize(const Drawing& drawing, Background background);
+// The PNG file's bytes, encoded in memory (OpenImageIO); the same image always
+// gives the same bytes. Throws ParameterError on an inconsistent image.
+std::vector<std::uint8_t> encodePng(const RasterImage& image);
 // PNG through OpenImageIO.
 void writePng(const RasterImage& image, const std::string& path);
 void writePng(const Drawing& drawing, const std::string& path, Background background);

@@ -91,6 +91,8 @@ struct SceneLights {
 struct LineTypeSettings {
   bool enabled = false;
   StrengthThreshold threshold{StrengthThreshold::Mode::Absolute, 0.0};
+  double trim = 0;             // the type's own trim (lines/extract.h: hasTrim, trimMeaning)
+  std::vector<double> levels;  // isophotes: the levels of f (empty: the defaults)
   LineStyle visible;
   LineStyle hidden;
 };

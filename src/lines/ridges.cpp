@@ -1,0 +1,132 @@
+// Ridges, valleys and curvature zero sets (SPEC 2; docs/curvature.md).
+#include "photic/lines/ridges.h"
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "../core/parallel.h"
+#include "photic/geometry/Geometry.h"
+#include "photic/lines/trace.h"
+
+namespace photic {
+
+using detail::parallelFor;
+
+namespace {
+// Ridges of the surface oriented by `sign` (+1 as given, -1 with normals
+// reversed, which turns valleys into ridges). Under reversal κ → -κ and
+// C → -C, so the reversed κ_max is -κ_min with direction d2 and the reversed
+// e_max is -C(d2, d2, d2).
+LineSet extremalLines(const Geometry& geometry, const RidgeParameters& params, double sign, LineType type) {
+  Curvatures smoothed;
+  CurvatureDerivatives smoothedDerivatives;
+  const Curvatures* K = &geometry.curvatures();
+  const CurvatureDerivatives* C = nullptr;
+  if (params.smoothing > 0) {
+    smoothed = smoothCurvatures(geometry, params.smoothing);
+    smoothedDerivatives = curvatureDerivatives(geometry, smoothed);
+    K = &smoothed;
+    C = &smoothedDerivatives;
+  } else {
+    C = &geometry.curvatureDerivatives();
+  }
+  const auto& frames = geometry.tangentFrames();
+  const auto& P = geometry.mesh().positions;
+  const auto& topo = geometry.topology();
+  const std::size_t V = P.size(), E = topo.edgeCount();
+
+  // Per vertex: κ_max (of the oriented surface), whether a ridge may pass
+  // (κ_max > |κ_min|), t_max and e_max = C(t_max, t_max, t_max).
+  std::vector<double> kmax(V), emax(V);
+  std::vector<Vec3> tmax(V);
+  std::vector<std::uint8_t> possible(V);
+  parallelFor(V, 2048, [&](std::size_t v) {
+    const bool ridge = sign > 0;
+    const double hi = ridge ? K->k1[v] : -K->k2[v], lo = ridge ? K->k2[v] : -K->k1[v];
+    const Vec3 t = ridge ? K->d1[v] : K->d2[v];
+    kmax[v] = hi;
+    tmax[v] = t;
+    possible[v] = hi > std::abs(lo);
+    emax[v] = sign * C->cubic(v, dot(t, frames.u[v]), dot(t, frames.w[v]));
+  });
+
+  const double minCurvature = params.trim > 0 ? params.trim / geometry.featureSize() : 0.0;
+  EdgeCrossings x;
+  x.t.resize(E);
+  x.gradientMagnitude.resize(E);
+  parallelFor(E, 8192, [&](std::size_t e) {
+    const int a = topo.edgeVertices[e][0], b = topo.edgeVertices[e][1];
+    float t = -1.f;
+    double k = 0;
+    if (possible[a] && possible[b]) {
+      // t_max is a line field: its sign is arbitrary per vertex. Flip b's so
+      // both ends agree before comparing e values (e is odd in t).
+      Vec3 tb = tmax[b];
+      double eb = emax[b];
+      if (dot(tmax[a], tb) < 0) {
+        tb = -tb;
+        eb = -eb;
+      }
+      const double ea = emax[a];
+      t = zeroCrossing(ea, eb);
+      if (t >= 0) {
+        // A maximum along t: with t pointing from a toward b (along > 0), κ
+        // must rise at a (e_a > 0) and fall at b (e_b < 0); the mirror case
+        // when t points back. Equivalently D_t e < 0 across the edge.
+        const double along = dot(tmax[a] + tb, P[b] - P[a]);
+        if (!((ea - eb) * along > 0)) t = -1.f;
+      }
+      if (t >= 0) {
+        k = (1 - t) * kmax[a] + t * kmax[b];
+        if (k < minCurvature) t = -1.f;
+      }
+    }
+    x.t[e] = t;
+    x.gradientMagnitude[e] = t >= 0 ? float(std::abs(k)) : 0.f;
+  });
+  LineSet out;
+  out.type = type;
+  out.lines = traceEdgeCrossings(geometry, x, &params.threshold, &out.threshold, &out.candidates);
+  return out;
+}
+
+// Zero set of a per-vertex scalar, strength = length.
+LineSet zeroSet(const Geometry& geometry, const std::vector<double>& value, LineType type) {
+  const auto& topo = geometry.topology();
+  EdgeCrossings x;
+  x.t.resize(topo.edgeCount());
+  x.gradientMagnitude.assign(topo.edgeCount(), 1.f);
+  parallelFor(topo.edgeCount(), 8192, [&](std::size_t e) {
+    x.t[e] = zeroCrossing(value[topo.edgeVertices[e][0]], value[topo.edgeVertices[e][1]]);
+  });
+  LineSet out;
+  out.type = type;
+  out.lines = traceEdgeCrossings(geometry, x, nullptr, nullptr, &out.candidates);
+  return out;
+}
+}  // namespace
+
+LineSet ridges(const Geometry& geometry, const RidgeParameters& params) {
+  return extremalLines(geometry, params, +1, LineType::Ridge);
+}
+
+LineSet valleys(const Geometry& geometry, const RidgeParameters& params) {
+  return extremalLines(geometry, params, -1, LineType::Valley);
+}
+
+LineSet meanCurvatureZeros(const Geometry& geometry) {
+  const auto& K = geometry.curvatures();
+  std::vector<double> H(geometry.vertexCount());
+  parallelFor(H.size(), 4096, [&](std::size_t v) { H[v] = K.mean(v); });
+  return zeroSet(geometry, H, LineType::MeanCurvatureZero);
+}
+
+LineSet gaussianCurvatureZeros(const Geometry& geometry) {
+  const auto& K = geometry.curvatures();
+  std::vector<double> G(geometry.vertexCount());
+  parallelFor(G.size(), 4096, [&](std::size_t v) { G[v] = K.gaussian(v); });
+  return zeroSet(geometry, G, LineType::GaussianCurvatureZero);
+}
+
+}  // namespace photic

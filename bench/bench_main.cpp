@@ -18,6 +18,7 @@
 #include "photic/core/memory.h"
 #include "photic/geometry/Geometry.h"
 #include "photic/lines/contours.h"
+#include "photic/lines/extract.h"
 #include "photic/lines/pel.h"
 #include "photic/mesh/load.h"
 #include "photic/mesh/subdivide.h"
@@ -93,6 +94,7 @@ Model& model(const std::string& name) {
   Model m;
   m.geometry = std::make_unique<Geometry>(loadMesh(modelPath(name).string()).mesh);
   precompute(*m.geometry);
+  m.geometry->curvatureDerivatives();  // the curvature lines' own precompute
   m.occlusion = std::make_unique<OcclusionTester>(m.geometry->mesh());
   m.lights = prepareLights(*m.geometry, LightRig{});
   return cache.emplace(name, std::move(m)).first->second;
@@ -171,6 +173,39 @@ void BM_contours_frame(benchmark::State& state, std::string name) {
   }
 }
 
+// One view-dependent line type per frame through the registry, with the
+// scene's default trim and no strength threshold (what the extraction costs).
+void BM_lines_frame(benchmark::State& state, std::string name, LineType type) {
+  Model& m = model(name);
+  LineParameters params;
+  params.trim = defaultTrim(type);
+  int frame = 0;
+  std::size_t vertices = 0;
+  for (auto _ : state) {
+    const LineSet lines = extractLines(type, *m.geometry, m.lights, view(frame++, *m.geometry), params);
+    vertices = lines.vertexCount();
+    benchmark::DoNotOptimize(lines.lines.data());
+  }
+  state.counters["line_vertices"] = double(vertices);
+}
+
+// Curvatures (Rusinkiewicz 2004) and their derivative tensor on a mesh whose
+// other geometry is already cached: the extra precompute the classic
+// feature lines ask for.
+void BM_curvature_precompute(benchmark::State& state, std::string name) {
+  const TriMesh mesh = model(name).geometry->mesh();
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto g = std::make_unique<Geometry>(mesh);
+    precompute(*g);
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(g->curvatureDerivatives().a.data());
+    state.PauseTiming();
+    g.reset();
+    state.ResumeTiming();
+  }
+}
+
 void BM_occlusion_build(benchmark::State& state, std::string name) {
   Model& m = model(name);
   for (auto _ : state) {
@@ -178,6 +213,10 @@ void BM_occlusion_build(benchmark::State& state, std::string name) {
     benchmark::DoNotOptimize(&t);
   }
 }
+
+constexpr LineType kViewDependent[] = {LineType::SuggestiveContour, LineType::SuggestiveHighlight,
+                                       LineType::PrincipalHighlight, LineType::ApparentRidge, LineType::Isophote,
+                                       LineType::MeshContour};
 
 const char* kModels[] = {"bunny", "nefertiti", "bunny_s1", "bunny_s2"};
 
@@ -195,6 +234,13 @@ int registerAll() {
         ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
     benchmark::RegisterBenchmark((std::string("precompute/") + name).c_str(), BM_precompute, std::string(name))
         ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);
+    benchmark::RegisterBenchmark((std::string("curvature_precompute/") + name).c_str(), BM_curvature_precompute,
+                                 std::string(name))
+        ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);
+    for (LineType type : kViewDependent)
+      benchmark::RegisterBenchmark(("lines_frame/" + toString(type) + "/" + name).c_str(), BM_lines_frame,
+                                   std::string(name), type)
+          ->Unit(benchmark::kMillisecond)->MinTime(0.3)->Repetitions(5)->ReportAggregatesOnly(true);
   }
   return 0;
 }

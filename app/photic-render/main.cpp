@@ -21,143 +21,15 @@
 #include "photic/output/writers.h"
 #include "photic/scene/pipeline.h"
 #include "photic/scene/scene_io.h"
+#include "parse.h"
 
 namespace fs = std::filesystem;
 using namespace photic;
+using namespace photic::cli;
 
 namespace {
 
 constexpr const char* kProgram = "photic-render";
-
-// A flag value that cannot be used: exit code 2.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-std::string oneLine(std::string s) {
-  std::replace(s.begin(), s.end(), '\n', ' ');
-  std::replace(s.begin(), s.end(), '\r', ' ');
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
-}
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> parts;
-  std::string part;
-  std::istringstream in(s);
-  while (std::getline(in, part, sep)) parts.push_back(part);
-  if (!s.empty() && s.back() == sep) parts.emplace_back();
-  return parts;
-}
-
-double number(const std::string& text, const std::string& flag) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  const double v = std::strtod(begin, &end);
-  if (text.empty() || end != begin + text.size() || !std::isfinite(v))
-    throw UsageError(flag + ": '" + text + "' is not a finite number");
-  return v;
-}
-
-std::vector<double> numbers(const std::string& text, const std::string& flag, std::size_t minCount,
-                            std::size_t maxCount, const char* form) {
-  const auto parts = split(text, ',');
-  if (parts.size() < minCount || parts.size() > maxCount)
-    throw UsageError(flag + ": expected " + form + " (got '" + text + "')");
-  std::vector<double> v;
-  for (const auto& p : parts) v.push_back(number(p, flag));
-  return v;
-}
-
-Vec3 vec3(const std::string& text, const std::string& flag) {
-  const auto v = numbers(text, flag, 3, 3, "X,Y,Z");
-  return {v[0], v[1], v[2]};
-}
-
-std::pair<int, int> imageSize(const std::string& text) {
-  const auto x = lower(text).find('x');
-  auto whole = [&](const std::string& s) {
-    if (s.empty() || s.size() > 6 || !std::all_of(s.begin(), s.end(), ::isdigit))
-      throw UsageError("--size: expected WIDTHxHEIGHT in pixels, e.g. 1024x768 (got '" + text + "')");
-    return std::stoi(s);
-  };
-  if (x == std::string::npos)
-    throw UsageError("--size: expected WIDTHxHEIGHT in pixels, e.g. 1024x768 (got '" + text + "')");
-  const int w = whole(text.substr(0, x)), h = whole(text.substr(x + 1));
-  if (w < 1 || h < 1) throw UsageError("--size: width and height must be >= 1 (got '" + text + "')");
-  if (w > 32768 || h > 32768) throw UsageError("--size: width and height must be <= 32768 (got '" + text + "')");
-  return {w, h};
-}
-
-// --light 'spot pos=0.5,1,2 region=0.1,0.2,0,0.3 intensity=1.2 atten=1,0,0 cutoff=40'
-SceneLight parseLight(const std::string& spec) {
-  const std::string flag = "--light '" + spec + "'";
-  std::istringstream in(spec);
-  std::vector<std::string> tokens;
-  for (std::string t; in >> t;) tokens.push_back(t);
-  if (tokens.empty()) throw UsageError("--light: empty light specification");
-  SceneLight light;
-  std::size_t first = 0;
-  if (tokens[0].find('=') == std::string::npos) {
-    try {
-      light.type = auxiliaryLightTypeFromString(tokens[0]);
-    } catch (const std::exception& e) {
-      throw UsageError(flag + ": " + e.what());
-    }
-    first = 1;
-  }
-  bool hasPos = false, hasDir = false, hasRegion = false;
-  std::vector<std::string> seen;
-  for (std::size_t i = first; i < tokens.size(); ++i) {
-    const auto eq = tokens[i].find('=');
-    if (eq == std::string::npos) throw UsageError(flag + ": expected key=value, got '" + tokens[i] + "'");
-    const std::string key = tokens[i].substr(0, eq), value = tokens[i].substr(eq + 1);
-    if (std::find(seen.begin(), seen.end(), key) != seen.end())
-      throw UsageError(flag + ": '" + key + "' given twice");
-    seen.push_back(key);
-    const std::string where = flag + " " + key;
-    if (key == "pos" || key == "position") {
-      light.position = vec3(value, where);
-      hasPos = true;
-    } else if (key == "dir" || key == "direction") {
-      light.direction = vec3(value, where);
-      hasDir = true;
-    } else if (key == "region") {
-      const auto v = numbers(value, where, 4, 4, "CX,CY,CZ,RADIUS");
-      if (!(v[3] > 0)) throw UsageError(where + ": the radius must be > 0");
-      light.region = SphereRegion{{v[0], v[1], v[2]}, v[3]};
-      hasRegion = true;
-    } else if (key == "vertices") {
-      VertexRegion ids;
-      for (double d : numbers(value, where, 1, 100000000, "I,J,K,..."))
-        if (d < 0 || d != std::floor(d) || d > 2e9) throw UsageError(where + ": vertex indices must be integers >= 0");
-        else ids.push_back(static_cast<int>(d));
-      light.region = std::move(ids);
-      hasRegion = true;
-    } else if (key == "intensity") {
-      light.intensity = number(value, where);
-    } else if (key == "atten" || key == "attenuation") {
-      const auto v = numbers(value, where, 3, 3, "KC,KL,KQ");
-      light.kc = v[0], light.kl = v[1], light.kq = v[2];
-    } else if (key == "cutoff") {
-      light.cutoffDegrees = number(value, where);
-    } else {
-      throw UsageError(flag + ": unknown key '" + key +
-                       "' (expected pos, dir, region, vertices, intensity, atten, cutoff)");
-    }
-  }
-  if (!hasRegion) throw UsageError(flag + ": region=CX,CY,CZ,RADIUS is required");
-  if (light.type == AuxiliaryLight::Type::Directional && !hasDir)
-    throw UsageError(flag + ": a directional light needs dir=X,Y,Z");
-  if (light.type != AuxiliaryLight::Type::Directional && !hasPos)
-    throw UsageError(flag + ": a " + toString(light.type) + " light needs pos=X,Y,Z");
-  return light;
-}
 
 const char* kFooter = R"(
 INPUT is a mesh (.obj .off .ply .stl .om) or a scene file (.json); the flags
@@ -186,10 +58,38 @@ struct Flags {
   std::string input;
   std::vector<std::string> outputs;
   std::string size, view, eye, target, up, fov, ortho, lines, pelThreshold, smooth, background, stats, saveScene;
-  std::vector<std::string> lights;
+  std::string shading, isophoteLevels;
+  std::vector<std::string> lights, trims, thresholds;
   bool hidden = false, rejectNonManifold = false;
   int threads = 0;
 };
+
+StrengthThreshold strengthThreshold(const std::string& text, const std::string& flag) {
+  StrengthThreshold t;
+  try {
+    t = parseStrengthThreshold(text);
+  } catch (const std::exception& e) {
+    throw UsageError(flag + ": " + std::string(e.what()));
+  }
+  const bool percentile = t.mode == StrengthThreshold::Mode::Percentile;
+  if (!std::isfinite(t.value) || t.value < 0 || (percentile && t.value > 100))
+    throw UsageError(flag + ": expected a strength >= 0 or pPERCENTILE with 0..100 (got '" + text + "')");
+  return t;
+}
+
+// The line-type names and their trims, for --help.
+std::string lineTypeHelp() {
+  std::string names, trims;
+  for (LineType t : sceneLineTypes()) {
+    names += (names.empty() ? "" : ",") + toString(t);
+    if (hasTrim(t)) {
+      std::ostringstream d;
+      d << defaultTrim(t);
+      trims += "  " + toString(t) + ": " + trimMeaning(t) + " (default " + d.str() + ")\n";
+    }
+  }
+  return "\nLine types (--lines, --trim, --threshold):\n  " + names + "\nTrims:\n" + trims;
+}
 
 void applyFlags(const Flags& f, CLI::App& app, Scene& scene) {
   auto given = [&](const char* name) { return app.count(name) > 0; };
@@ -245,18 +145,36 @@ void applyFlags(const Flags& f, CLI::App& app, Scene& scene) {
       }
     }
   }
-  if (given("--pel-threshold")) {
-    StrengthThreshold t;
-    try {
-      t = parseStrengthThreshold(f.pelThreshold);
-    } catch (const std::exception& e) {
-      throw UsageError("--pel-threshold: " + std::string(e.what()));
+  if (given("--pel-threshold"))
+    scene.lineType(LineType::Pel).threshold = strengthThreshold(f.pelThreshold, "--pel-threshold");
+  for (const auto& text : f.thresholds) {
+    const auto [type, value] = typedValue(text, "--threshold");
+    scene.lineType(type).threshold = strengthThreshold(value, "--threshold " + text);
+  }
+  for (const auto& text : f.trims) {
+    const auto [type, value] = typedValue(text, "--trim");
+    if (!hasTrim(type)) throw UsageError("--trim " + text + ": " + toString(type) + " has no trim");
+    const double v = number(value, "--trim " + text);
+    if (v < 0) throw UsageError("--trim " + text + ": must be >= 0");
+    scene.lineType(type).trim = v;
+  }
+  if (given("--isophote-levels")) {
+    auto& levels = scene.lineType(LineType::Isophote).levels;
+    levels = numbers(f.isophoteLevels, "--isophote-levels", 1, 1000, "L1,L2,... (values of f in [-1, 1])");
+    for (double l : levels)
+      if (l < -1 || l > 1) throw UsageError("--isophote-levels: levels must lie in [-1, 1] (got " + f.isophoteLevels + ")");
+  }
+  if (given("--shading")) {
+    if (lower(f.shading) == "none") {
+      scene.shading.enabled = false;
+    } else {
+      try {
+        scene.shading.style = shadingStyleFromString(lower(f.shading));
+      } catch (const std::exception& e) {
+        throw UsageError("--shading: " + std::string(e.what()) + " or none");
+      }
+      scene.shading.enabled = true;
     }
-    const bool percentile = t.mode == StrengthThreshold::Mode::Percentile;
-    if (!std::isfinite(t.value) || t.value < 0 || (percentile && t.value > 100))
-      throw UsageError("--pel-threshold: expected a strength >= 0 or pPERCENTILE with 0..100 (got '" +
-                       f.pelThreshold + "')");
-    scene.lineType(LineType::Pel).threshold = t;
   }
   if (given("--smooth-normals")) {
     scene.geometry.smoothNormals = true;
@@ -293,7 +211,7 @@ void warn(const std::string& message) { std::cerr << kProgram << ": warning: " <
 
 int run(int argc, char** argv) {
   CLI::App app{"Draws Photic Extremum Lines and contours of a 3D mesh as SVG and PNG."};
-  app.footer(kFooter);
+  app.footer(lineTypeHelp() + kFooter);
   Flags f;
   app.add_option("INPUT", f.input, "mesh (.obj .off .ply .stl .om) or scene (.json)")->required();
   app.add_option("-o,--output", f.outputs, "output file, .svg or .png (repeatable)")->required();
@@ -307,7 +225,11 @@ int run(int argc, char** argv) {
   auto* ortho = app.add_option("--ortho", f.ortho, "orthographic, HEIGHT of the view in model units");
   view->excludes(eye);
   fov->excludes(ortho);
-  app.add_option("--lines", f.lines, "line types to draw: pel,contours,mesh-contours (default pel,contours)");
+  app.add_option("--lines", f.lines, "line types to draw, comma-separated (default pel,contours; names below)");
+  app.add_option("--threshold", f.thresholds, "strength threshold of a line type TYPE=VALUE or TYPE=pPERCENTILE (repeatable)");
+  app.add_option("--trim", f.trims, "the trim of a line type TYPE=VALUE (repeatable; meanings below)");
+  app.add_option("--isophote-levels", f.isophoteLevels, "isophote levels L1,L2,... of f in [-1, 1]");
+  app.add_option("--shading", f.shading, "shaded model under the lines: lambert, toon, gooch, hemisphere, flat or none");
   app.add_option("--pel-threshold", f.pelThreshold, "PEL strength threshold: VALUE or pPERCENTILE (default " +
                                                         toString(kDefaultPelThreshold) + ")");
   app.add_flag("--smooth-normals{auto}", f.smooth,

@@ -18,6 +18,9 @@ namespace {
 // the shape's ridges and drops the scanner's ripples (docs/feature-lines.md).
 constexpr double kDefaultRidgeTrim = 0.02;
 constexpr double kDefaultCreaseDegrees = 30.0;
+// Suggestive contours: rtsc-like trim that drops the weakest inflections of
+// scanned models (the bunny's fur of fragments at 1e-4, its main folds at 0.03).
+constexpr double kDefaultSuggestiveTrim = 0.03;
 
 constexpr LineType kAvailable[] = {
     LineType::Isophote,      LineType::MeanCurvatureZero,   LineType::GaussianCurvatureZero,
@@ -33,7 +36,7 @@ struct TrimInfo {
 };
 // Defaults as the line functions define them (their headers explain the units).
 constexpr TrimInfo kTrims[] = {
-    {LineType::SuggestiveContour, SuggestiveParameters{}.derivativeThreshold,
+    {LineType::SuggestiveContour, kDefaultSuggestiveTrim,
      "minimum D_w k_r / |w| x h^2 (h = mean edge length)"},
     {LineType::SuggestiveHighlight, SuggestiveParameters{}.derivativeThreshold,
      "minimum -D_w k_r / |w| x h^2 (h = mean edge length)"},

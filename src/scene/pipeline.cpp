@@ -1,5 +1,7 @@
 #include "photic/scene/pipeline.h"
 
+#include "photic/render/shading.h"
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -11,6 +13,7 @@
 #include "photic/lines/contours.h"
 #include "photic/lines/pel.h"
 #include "photic/lines/strength.h"
+#include "photic/render/shading.h"
 
 namespace photic {
 
@@ -295,6 +298,18 @@ RenderResult RenderSession::render(const Scene& scene) {
     for (auto& l : hidden) drawing.layers.push_back(std::move(l));
     for (auto& l : visible) drawing.layers.push_back(std::move(l));
   }));
+
+  if (scene.shading.enabled)
+    result.addTiming("shading", timed([&] {
+      ShadingParameters p;
+      p.style = scene.shading.style;
+      p.light = scene.lights.main;
+      p.toonBands = scene.shading.toonBands;
+      p.ambient = scene.shading.ambient;
+      // Transparent where the model is not: the output background shows there.
+      p.background = Background::Transparent;
+      drawing.underlay = renderShaded(geometry, camera, scene.output.width, scene.output.height, p);
+    }));
 
   for (Stage& st : stages) result.lines.push_back(st.stats);
   return result;

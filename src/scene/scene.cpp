@@ -112,6 +112,17 @@ Scene::Scene() {
   lineType(LineType::Pel).enabled = true;
   lineType(LineType::Pel).threshold = kDefaultPelThreshold;
   lineType(LineType::Contour).enabled = true;
+  // Strength thresholds that keep a scanned model's main lines (chosen on the
+  // bundled bunny and nefertiti, docs/feature-lines.md): ridges and valleys
+  // by their total turning ∫|κ| ds (dimensionless), the view-dependent
+  // curvature lines by percentile, as their strengths have no common scale.
+  using M = StrengthThreshold::Mode;
+  lineType(LineType::Ridge).threshold = {M::Absolute, 2.0};
+  lineType(LineType::Valley).threshold = {M::Absolute, 2.0};
+  lineType(LineType::SuggestiveContour).threshold = {M::Percentile, 50};
+  lineType(LineType::ApparentRidge).threshold = {M::Percentile, 50};
+  lineType(LineType::SuggestiveHighlight).threshold = {M::Percentile, 75};
+  lineType(LineType::PrincipalHighlight).threshold = {M::Percentile, 75};
 }
 
 LineTypeSettings& Scene::lineType(LineType type) { return lines[std::size_t(type)]; }
@@ -122,6 +133,10 @@ const LineTypeSettings& Scene::lineType(LineType type) const {
 
 void validateScene(const Scene& s) {
   if (s.mesh.path.empty()) throw ParameterError("mesh.path must not be empty");
+  if (s.shading.toonBands < 1 || s.shading.toonBands > 64)
+    throw ParameterError("shading.toon_bands must be in 1..64 (got " + std::to_string(s.shading.toonBands) + ")");
+  requireAtLeast(s.shading.ambient, 0, "shading.ambient");
+  if (s.shading.ambient > 1) throw ParameterError("shading.ambient must be <= 1 (got " + str(s.shading.ambient) + ")");
   requireAtLeast(s.geometry.smoothingRadius, 0, "geometry.smoothing_radius");
 
   const SceneCamera& c = s.camera;

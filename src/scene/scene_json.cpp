@@ -293,6 +293,14 @@ Scene readScene(const json& root, const std::string& file, const std::string& ba
     ro.boolean("hidden_lines", s.output.hiddenLines);
     ro.finish();
   }
+  if (const json* sh = r.find("shading")) {
+    Reader rs(*sh, "shading", file);
+    rs.boolean("enabled", s.shading.enabled);
+    rs.enumeration("style", s.shading.style, shadingStyleFromString, "lambert, toon, gooch, hemisphere or flat");
+    rs.integer("toon_bands", s.shading.toonBands);
+    rs.number("ambient", s.shading.ambient);
+    rs.finish();
+  }
   if (const json* v = r.find("visibility")) {
     Reader rv(*v, "visibility", file);
     rv.number("offset", s.visibility.offset);
@@ -428,6 +436,10 @@ std::string toJson(const Scene& s, const std::string& baseDir) {
                  {"height", s.output.height},
                  {"background", toString(s.output.background)},
                  {"hidden_lines", s.output.hiddenLines}};
+  j["shading"] = {{"enabled", s.shading.enabled},
+                  {"style", toString(s.shading.style)},
+                  {"toon_bands", s.shading.toonBands},
+                  {"ambient", s.shading.ambient}};
   j["visibility"] = {{"offset", s.visibility.offset},
                      {"contour_offset", s.visibility.contourOffset},
                      {"refinement_steps", s.visibility.refinementSteps}};

@@ -218,6 +218,15 @@ TEST_F(Cli, BadFlagValuesAreUsageErrors) {
       {"--view 1", "--view"},
       {"--view 1,2,x", "--view"},
       {"--pel-threshold pX", "--pel-threshold"},
+      {"--threshold ridges", "--threshold"},
+      {"--threshold wiggles=2", "wiggles"},
+      {"--threshold ridges=-1", "--threshold"},
+      {"--trim creases=abc", "--trim"},
+      {"--trim creases=-3", "--trim"},
+      {"--trim pel=1", "pel"},
+      {"--isophote-levels 0.5,2", "--isophote-levels"},
+      {"--isophote-levels ''", "--isophote-levels"},
+      {"--shading phong", "--shading"},
       {"--pel-threshold p120", "--pel-threshold"},
       {"--pel-threshold -1", "--pel-threshold"},
       {"--fov 0", "--fov"},
@@ -246,6 +255,30 @@ TEST_F(Cli, BadFlagValuesAreUsageErrors) {
   // A bad flag is reported as such even when the input is broken too.
   expectOneLineError(run("missing.obj -o a.svg --size 0x0"), 2, {"--size"});
   EXPECT_EQ(listing(), std::vector<std::string>{"m.obj"});
+}
+
+TEST_F(Cli, LineTypeFlagsReachTheSavedScene) {
+  write("m.obj", kOctahedron);
+  const Outcome r = run("m.obj -o a.png --lines creases,ridges,isophotes --shading toon --trim creases=20 "
+                        "--threshold ridges=p10 --isophote-levels 0.25,0.5 --save-scene s.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(readFile((dir_ / "s.json").string()));
+  EXPECT_EQ(j["shading"]["enabled"], true);
+  EXPECT_EQ(j["shading"]["style"], "toon");
+  EXPECT_EQ(j["lines"]["creases"]["enabled"], true);
+  EXPECT_EQ(j["lines"]["creases"]["trim"], 20.0);
+  EXPECT_EQ(j["lines"]["ridges"]["threshold"], "p10");
+  EXPECT_EQ(j["lines"]["isophotes"]["levels"], (std::vector<double>{0.25, 0.5}));
+  EXPECT_EQ(j["lines"]["pel"]["enabled"], false);
+  // The octahedron's edges are creases of 109.5 degrees: drawn at trim 20,
+  // none at 120.
+  auto creasePixels = [&](const std::string& trim) {
+    const Outcome o = run("m.obj -o c.png --lines creases --trim creases=" + trim);
+    EXPECT_EQ(o.code, 0) << o.err;
+    return darkPixels(photic::readPng((dir_ / "c.png").string()));
+  };
+  EXPECT_GT(creasePixels("20"), 500u);
+  EXPECT_EQ(creasePixels("120"), 0u);
 }
 
 TEST_F(Cli, NoPartialOutputOnFailure) {

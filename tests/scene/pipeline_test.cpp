@@ -248,3 +248,38 @@ TEST_F(PipelineTest, StatsJsonHasEveryKey) {
     EXPECT_TRUE(j["timings_ms"].contains(stage)) << stage;
   EXPECT_EQ(j["timings_ms"]["svg"], 1.5);
 }
+
+TEST_F(PipelineTest, ShadingUnderlaysTheModelAndLeavesTheBackgroundClear) {
+  RenderSession session;
+  EXPECT_FALSE(session.render(scene_).drawing.underlay.has_value());
+  scene_.shading.enabled = true;
+  scene_.shading.style = ShadingStyle::FlatWhite;
+  const RenderResult r = session.render(scene_);
+  ASSERT_TRUE(r.drawing.underlay.has_value());
+  const RasterImage& u = *r.drawing.underlay;
+  ASSERT_EQ(u.width, 256);
+  ASSERT_EQ(u.height, 256);
+  EXPECT_GE(timing(r, "shading"), 0);
+  // The framed sphere covers the centre and leaves the corners transparent,
+  // so the PNG background (white or transparent) shows there.
+  auto alpha = [&](int x, int y) { return u.rgba[4 * (std::size_t(y) * 256 + x) + 3]; };
+  EXPECT_EQ(alpha(128, 128), 255);
+  EXPECT_EQ(alpha(2, 2), 0);
+  EXPECT_EQ(alpha(253, 253), 0);
+  // The lines are the same as without shading: it only adds the underlay.
+  scene_.shading.enabled = false;
+  const RenderResult plain = session.render(scene_);
+  ASSERT_EQ(plain.drawing.layers.size(), r.drawing.layers.size());
+  for (std::size_t i = 0; i < r.drawing.layers.size(); ++i)
+    EXPECT_EQ(plain.drawing.layers[i].polylines.size(), r.drawing.layers[i].polylines.size());
+}
+
+TEST_F(PipelineTest, EveryOfferedLineTypeRunsOnAClosedSurface) {
+  RenderSession session;
+  for (LineType t : sceneLineTypes()) scene_.lineType(t).enabled = true;
+  const RenderResult r = session.render(scene_);
+  EXPECT_EQ(r.lines.size(), sceneLineTypes().size());
+  // A sphere has no boundary and no crease of 30 degrees.
+  for (const LineTypeStats& s : r.lines)
+    if (s.type == LineType::Boundary || s.type == LineType::Crease) EXPECT_EQ(s.polylines, 0u) << toString(s.type);
+}

@@ -104,6 +104,8 @@ Scene everyField() {
   s.lineType(LineType::SuggestiveContour).trim = 0.0025;
   s.lineType(LineType::Isophote).levels = {0.1, 0.35, 0.9};
   s.output = {640, 480, Background::Transparent, true};
+  s.shading = {true, ShadingStyle::Toon, 5, 0.125};
+  s.lineType(LineType::Crease).trim = 42.5;
   s.visibility.offset = 0.25;
   s.visibility.contourOffset = 1.75;
   s.visibility.refinementSteps = 7;
@@ -165,6 +167,8 @@ void expectSameScene(const Scene& a, const Scene& b) {
     EXPECT_EQ(x.enabled, y.enabled);
     EXPECT_EQ(x.threshold.mode, y.threshold.mode);
     EXPECT_EQ(x.threshold.value, y.threshold.value);
+    EXPECT_EQ(x.trim, y.trim);
+    EXPECT_EQ(x.levels, y.levels);
     expectSameStyle(x.visible, y.visible);
     expectSameStyle(x.hidden, y.hidden);
   }
@@ -172,6 +176,10 @@ void expectSameScene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.output.height, b.output.height);
   EXPECT_EQ(a.output.background, b.output.background);
   EXPECT_EQ(a.output.hiddenLines, b.output.hiddenLines);
+  EXPECT_EQ(a.shading.enabled, b.shading.enabled);
+  EXPECT_EQ(a.shading.style, b.shading.style);
+  EXPECT_EQ(a.shading.toonBands, b.shading.toonBands);
+  EXPECT_EQ(a.shading.ambient, b.shading.ambient);
   EXPECT_EQ(a.visibility.offset, b.visibility.offset);
   EXPECT_EQ(a.visibility.contourOffset, b.visibility.contourOffset);
   EXPECT_EQ(a.visibility.refinementSteps, b.visibility.refinementSteps);
@@ -277,6 +285,9 @@ TEST(SceneJson, WrongTypesAndValuesNameTheField) {
   expectInputError([] { fromJson(withField("output", R"("background": "black")"), "bad.json"); },
                    {"output.background", "black"});
   expectInputError([] { fromJson(withField("output", R"("hidden_lines": 1)"), "bad.json"); }, {"output.hidden_lines"});
+  expectInputError([] { fromJson(withField("shading", R"("style": "phong")"), "bad.json"); },
+                   {"shading.style", "phong"});
+  expectInputError([] { fromJson(withField("shading", R"("toon_bands": 0)"), "bad.json"); }, {"shading.toon_bands"});
   expectInputError([] { fromJson(withField("camera", R"("projection": "fisheye")"), "bad.json"); },
                    {"camera.projection", "fisheye"});
   expectInputError([] { fromJson(withField("camera", R"("fov": 180)"), "bad.json"); }, {"camera.fov"});
@@ -394,6 +405,8 @@ TEST(SceneValidate, RejectsOutOfRangeValues) {
   rejects([](Scene& x) { x.lineType(LineType::Contour).visible.opacity = 2; }, "lines.contours.visible.opacity");
   rejects([](Scene& x) { x.visibility.refinementSteps = -1; }, "visibility.refinement_steps");
   rejects([](Scene& x) { x.mesh.path.clear(); }, "mesh.path");
+  rejects([](Scene& x) { x.shading.toonBands = 0; }, "shading.toon_bands");
+  rejects([](Scene& x) { x.shading.ambient = 1.5; }, "shading.ambient");
   rejects(
       [](Scene& x) {
         SceneLight l;

@@ -18,6 +18,7 @@
 #include "photic/lines/strength.h"
 #include "photic/output/Drawing.h"
 #include "photic/output/writers.h"
+#include "photic/render/shading.h"
 #include "photic/visibility/visibility.h"
 
 namespace photic {
@@ -103,6 +104,16 @@ struct SceneOutput {
   bool hiddenLines = false;  // also draw the hidden parts (dashed layers below the visible ones)
 };
 
+// A shaded render of the model under the lines (docs/shading.md): the PNG
+// composites the lines over it, the SVG carries it as a bottom raster layer
+// "shading". Lit by the scene's main light, as the PELs are.
+struct SceneShading {
+  bool enabled = false;
+  ShadingStyle style = ShadingStyle::Lambert;
+  int toonBands = 3;   // toon: 1..64
+  double ambient = 0;  // Lambert and toon: 0..1
+};
+
 struct Scene {
   SceneMesh mesh;
   SceneGeometry geometry;
@@ -111,6 +122,7 @@ struct Scene {
   // Settings of every line type, indexed by LineType (see lineType()).
   std::array<LineTypeSettings, kLineTypeCount> lines;
   SceneOutput output;
+  SceneShading shading;
   VisibilityParameters visibility;
 
   // Starts from the artist-facing defaults (see defaultScene()).

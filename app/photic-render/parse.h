@@ -1,0 +1,32 @@
+// Parsers of photic-render's flag values. Each throws UsageError (exit
+// code 2) with a one-line message naming the flag and the value.
+#pragma once
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "photic/core/vec.h"
+#include "photic/scene/Scene.h"
+
+namespace photic::cli {
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string oneLine(std::string s);
+std::string lower(std::string s);
+std::vector<std::string> split(const std::string& s, char sep);
+double number(const std::string& text, const std::string& flag);
+std::vector<double> numbers(const std::string& text, const std::string& flag, std::size_t minCount,
+                            std::size_t maxCount, const char* form);
+Vec3 vec3(const std::string& text, const std::string& flag);
+// WIDTHxHEIGHT, 1..32768 each.
+std::pair<int, int> imageSize(const std::string& text);
+// 'spot pos=0.5,1,2 region=0.1,0.2,0,0.3 intensity=1.2 atten=1,0,0 cutoff=40'
+SceneLight parseLight(const std::string& spec);
+// TYPE=VALUE as --trim and --threshold take it; TYPE a scene line-type name.
+std::pair<LineType, std::string> typedValue(const std::string& text, const std::string& flag);
+
+}  // namespace photic::cli

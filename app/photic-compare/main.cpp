@@ -21,6 +21,7 @@
 #include "photic/core/error.h"
 #include "photic/evaluation/compare.h"
 #include "photic/output/writers.h"
+#include "../common/cli_text.h"
 
 namespace fs = std::filesystem;
 using namespace photic;
@@ -29,21 +30,9 @@ namespace {
 
 constexpr const char* kProgram = "photic-compare";
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-std::string oneLine(std::string s) {
-  std::replace(s.begin(), s.end(), '\n', ' ');
-  std::replace(s.begin(), s.end(), '\r', ' ');
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
-}
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
+using cli::UsageError;
+using cli::oneLine;
+using cli::lower;
 
 double threshold(const std::string& text) {
   const char* begin = text.c_str();

@@ -6,17 +6,12 @@
 #include <utility>
 #include <vector>
 
+#include "../common/cli_text.h"
 #include "photic/core/vec.h"
 #include "photic/scene/Scene.h"
 
 namespace photic::cli {
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-std::string oneLine(std::string s);
-std::string lower(std::string s);
 std::vector<std::string> split(const std::string& s, char sep);
 double number(const std::string& text, const std::string& flag);
 std::vector<double> numbers(const std::string& text, const std::string& flag, std::size_t minCount,

@@ -4,6 +4,7 @@
 // operator (SPEC 1.4) as for PELs. t1 is a line field (±t1 are the same
 // direction), so wherever two vertices' values are combined — a gradient row
 // or an edge — the other vertex's t1 is first turned to agree with this one's.
+#include "edge_pass.h"
 #include "photic/lines/apparent_ridges.h"
 
 #include <cmath>
@@ -140,33 +141,23 @@ LineSet apparentRidges(const Geometry& geometry, const Camera& camera, const App
     d2[v] = gu * Q.tu[v] + gw * Q.tw[v];
   });
 
-  const auto& topo = geometry.topology();
-  const std::size_t E = topo.edgeCount();
   const double h = geometry.featureSize();
   // If t1 turns by more than 60° along an edge the direction field is not
   // resolved there (near points where q1 ≈ q2) and no orientation is right.
   constexpr double kMinAlignment = 0.5;
   EdgeCrossings x;
-  x.t.resize(E);
-  x.gradientMagnitude.resize(E);
-  parallelFor(E, 8192, [&](std::size_t e) {
-    const int a = topo.edgeVertices[e][0], b = topo.edgeVertices[e][1];
-    float t = -1.f;
-    double q = 0;
+  detail::crossEdges(geometry, x, [&](int a, int b, double& density) {
     const double align = dot(Q.t3[a], Q.t3[b]);
-    if (valid2[a] && valid2[b] && std::abs(align) >= kMinAlignment) {
-      const double db = align < 0 ? -d1[b] : d1[b];
-      t = zeroCrossing(d1[a], db);
-      if (t >= 0) {
-        q = (1 - t) * Q.q1[a] + t * Q.q1[b];
-        const double k = (1 - t) * d2[a] + t * d2[b];
-        const double kn = (1 - t) * Q.normalCurvature[a] + t * Q.normalCurvature[b];
-        const bool keep = k < 0 && q * h > params.curvatureThreshold && (params.includeValleys || kn > 0);
-        if (!keep) t = -1.f;
-      }
-    }
-    x.t[e] = t;
-    x.gradientMagnitude[e] = t >= 0 ? float(q) : 0.f;
+    if (!(valid2[a] && valid2[b] && std::abs(align) >= kMinAlignment)) return -1.f;
+    const double db = align < 0 ? -d1[b] : d1[b];
+    const float t = zeroCrossing(d1[a], db);
+    if (t < 0) return t;
+    const double q = (1 - t) * Q.q1[a] + t * Q.q1[b];
+    const double k = (1 - t) * d2[a] + t * d2[b];
+    const double kn = (1 - t) * Q.normalCurvature[a] + t * Q.normalCurvature[b];
+    density = q;
+    const bool keep = k < 0 && q * h > params.curvatureThreshold && (params.includeValleys || kn > 0);
+    return keep ? t : -1.f;
   });
 
   LineSet out;

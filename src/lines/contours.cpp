@@ -1,4 +1,5 @@
 // Occluding contours (SPEC 2, first rows of the table).
+#include "edge_pass.h"
 #include "photic/lines/contours.h"
 
 #include <tbb/blocked_range.h>
@@ -16,19 +17,15 @@ namespace photic {
 LineSet smoothContours(const Geometry& geometry, const Camera& camera) {
   const auto& P = geometry.mesh().positions;
   const auto& N = geometry.vertexNormals();
-  const auto& topo = geometry.topology();
   std::vector<double> ndotv(P.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t v = r.begin(); v < r.end(); ++v) ndotv[v] = dot(N[v], camera.toViewer(P[v]));
   });
   EdgeCrossings x;
-  x.t.resize(topo.edgeCount());
-  x.gradientMagnitude.assign(topo.edgeCount(), 1.f);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, topo.edgeCount(), 8192),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t e = r.begin(); e < r.end(); ++e)
-                        x.t[e] = zeroCrossing(ndotv[topo.edgeVertices[e][0]], ndotv[topo.edgeVertices[e][1]]);
-                    });
+  detail::crossEdges(geometry, x, [&](int a, int b, double& density) {
+    density = 1;
+    return zeroCrossing(ndotv[a], ndotv[b]);
+  });
   LineSet out;
   out.type = LineType::Contour;
   out.lines = traceEdgeCrossings(geometry, x);

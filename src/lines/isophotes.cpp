@@ -1,4 +1,5 @@
 // Isophotes (SPEC 2 table; docs/feature-lines.md).
+#include "edge_pass.h"
 #include "photic/lines/isophotes.h"
 
 #include <cmath>
@@ -25,20 +26,15 @@ LineSet isophotes(const Geometry& geometry, const Camera& camera, MainLight ligh
     gradient[v] = std::sqrt(gu * gu + gw * gw);
   });
 
-  const auto& topo = geometry.topology();
-  const std::size_t E = topo.edgeCount();
   LineSet out;
   out.type = LineType::Isophote;
   EdgeCrossings x;
-  x.t.resize(E);
-  x.gradientMagnitude.resize(E);
   TraceWorkspace workspace;
   for (const double c : levels) {
-    detail::parallelFor(E, 8192, [&](std::size_t e) {
-      const int a = topo.edgeVertices[e][0], b = topo.edgeVertices[e][1];
+    detail::crossEdges(geometry, x, [&](int a, int b, double& density) {
       const float t = zeroCrossing(f[a] - c, f[b] - c);
-      x.t[e] = t;
-      x.gradientMagnitude[e] = t >= 0 ? float((1 - t) * gradient[a] + t * gradient[b]) : 0.f;
+      density = (1 - t) * gradient[a] + t * gradient[b];
+      return t;
     });
     auto lines = traceEdgeCrossings(geometry, x, nullptr, nullptr, nullptr, &workspace);
     for (auto& line : lines) out.lines.push_back(std::move(line));

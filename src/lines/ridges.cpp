@@ -1,4 +1,5 @@
 // Ridges, valleys and curvature zero sets (SPEC 2; docs/curvature.md).
+#include "edge_pass.h"
 #include "photic/lines/ridges.h"
 
 #include <cmath>
@@ -33,8 +34,7 @@ LineSet extremalLines(const Geometry& geometry, const RidgeParameters& params, d
   }
   const auto& frames = geometry.tangentFrames();
   const auto& P = geometry.mesh().positions;
-  const auto& topo = geometry.topology();
-  const std::size_t V = P.size(), E = topo.edgeCount();
+  const std::size_t V = P.size();
 
   // Per vertex: κ_max (of the oriented surface), whether a ridge may pass
   // (κ_max > |κ_min|), t_max and e_max = C(t_max, t_max, t_max).
@@ -53,37 +53,27 @@ LineSet extremalLines(const Geometry& geometry, const RidgeParameters& params, d
 
   const double minCurvature = params.trim > 0 ? params.trim / geometry.featureSize() : 0.0;
   EdgeCrossings x;
-  x.t.resize(E);
-  x.gradientMagnitude.resize(E);
-  parallelFor(E, 8192, [&](std::size_t e) {
-    const int a = topo.edgeVertices[e][0], b = topo.edgeVertices[e][1];
-    float t = -1.f;
-    double k = 0;
-    if (possible[a] && possible[b]) {
-      // t_max is a line field: its sign is arbitrary per vertex. Flip b's so
-      // both ends agree before comparing e values (e is odd in t).
-      Vec3 tb = tmax[b];
-      double eb = emax[b];
-      if (dot(tmax[a], tb) < 0) {
-        tb = -tb;
-        eb = -eb;
-      }
-      const double ea = emax[a];
-      t = zeroCrossing(ea, eb);
-      if (t >= 0) {
-        // A maximum along t: with t pointing from a toward b (along > 0), κ
-        // must rise at a (e_a > 0) and fall at b (e_b < 0); the mirror case
-        // when t points back. Equivalently D_t e < 0 across the edge.
-        const double along = dot(tmax[a] + tb, P[b] - P[a]);
-        if (!((ea - eb) * along > 0)) t = -1.f;
-      }
-      if (t >= 0) {
-        k = (1 - t) * kmax[a] + t * kmax[b];
-        if (k < minCurvature) t = -1.f;
-      }
+  detail::crossEdges(geometry, x, [&](int a, int b, double& density) {
+    if (!(possible[a] && possible[b])) return -1.f;
+    // t_max is a line field: its sign is arbitrary per vertex. Flip b's so
+    // both ends agree before comparing e values (e is odd in t).
+    Vec3 tb = tmax[b];
+    double eb = emax[b];
+    if (dot(tmax[a], tb) < 0) {
+      tb = -tb;
+      eb = -eb;
     }
-    x.t[e] = t;
-    x.gradientMagnitude[e] = t >= 0 ? float(std::abs(k)) : 0.f;
+    const double ea = emax[a];
+    const float t = zeroCrossing(ea, eb);
+    if (t < 0) return t;
+    // A maximum along t: with t pointing from a toward b (along > 0), κ
+    // must rise at a (e_a > 0) and fall at b (e_b < 0); the mirror case
+    // when t points back. Equivalently D_t e < 0 across the edge.
+    const double along = dot(tmax[a] + tb, P[b] - P[a]);
+    if (!((ea - eb) * along > 0)) return -1.f;
+    const double k = (1 - t) * kmax[a] + t * kmax[b];
+    density = std::abs(k);
+    return k < minCurvature ? -1.f : t;
   });
   LineSet out;
   out.type = type;
@@ -93,12 +83,10 @@ LineSet extremalLines(const Geometry& geometry, const RidgeParameters& params, d
 
 // Zero set of a per-vertex scalar, strength = length.
 LineSet zeroSet(const Geometry& geometry, const std::vector<double>& value, LineType type) {
-  const auto& topo = geometry.topology();
   EdgeCrossings x;
-  x.t.resize(topo.edgeCount());
-  x.gradientMagnitude.assign(topo.edgeCount(), 1.f);
-  parallelFor(topo.edgeCount(), 8192, [&](std::size_t e) {
-    x.t[e] = zeroCrossing(value[topo.edgeVertices[e][0]], value[topo.edgeVertices[e][1]]);
+  detail::crossEdges(geometry, x, [&](int a, int b, double& density) {
+    density = 1;
+    return zeroCrossing(value[a], value[b]);
   });
   LineSet out;
   out.type = type;

@@ -7,6 +7,7 @@
 // The field differentiated is the view-dependent one sampled at the vertices
 // (κ_r computed with each vertex's own ŵ), so D_w κ_r is the total derivative
 // along w, the variation of w included, which is DeCarlo et al.'s D_w κ_r.
+#include "edge_pass.h"
 #include "photic/lines/suggestive.h"
 
 #include <cmath>
@@ -96,25 +97,15 @@ struct EdgeRule {
 };
 
 EdgeCrossings crossings(const Geometry& geometry, const EdgeRule& rule) {
-  const auto& topo = geometry.topology();
-  const std::size_t E = topo.edgeCount();
   EdgeCrossings x;
-  x.t.resize(E);
-  x.gradientMagnitude.resize(E);
-  parallelFor(E, 8192, [&](std::size_t e) {
-    const int a = topo.edgeVertices[e][0], b = topo.edgeVertices[e][1];
-    float t = -1.f;
-    double q = 0;
-    if (rule.valid[a] && rule.valid[b]) {
-      t = zeroCrossing(rule.zero[a], rule.zero[b]);
-      if (t >= 0) {
-        q = (1 - t) * rule.test[a] + t * rule.test[b];
-        const double nv = (1 - t) * rule.ndotv[a] + t * rule.ndotv[b];
-        if (!(q > rule.cut && nv > rule.minNdotV)) t = -1.f;
-      }
-    }
-    x.t[e] = t;
-    x.gradientMagnitude[e] = t >= 0 ? float(q * rule.densityScale) : 0.f;
+  detail::crossEdges(geometry, x, [&](int a, int b, double& density) {
+    if (!(rule.valid[a] && rule.valid[b])) return -1.f;
+    const float t = zeroCrossing(rule.zero[a], rule.zero[b]);
+    if (t < 0) return t;
+    const double q = (1 - t) * rule.test[a] + t * rule.test[b];
+    const double nv = (1 - t) * rule.ndotv[a] + t * rule.ndotv[b];
+    density = q * rule.densityScale;
+    return q > rule.cut && nv > rule.minNdotV ? t : -1.f;
   });
   return x;
 }

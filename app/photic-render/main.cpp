@@ -19,6 +19,7 @@
 #include "photic/core/error.h"
 #include "photic/core/memory.h"
 #include "photic/output/writers.h"
+#include "photic/scene/comparison.h"
 #include "photic/scene/pipeline.h"
 #include "photic/scene/scene_io.h"
 #include "parse.h"
@@ -60,7 +61,7 @@ struct Flags {
   std::string size, view, eye, target, up, fov, ortho, lines, pelThreshold, smooth, background, stats, saveScene;
   std::string shading, isophoteLevels;
   std::vector<std::string> lights, trims, thresholds;
-  bool hidden = false, rejectNonManifold = false;
+  bool hidden = false, rejectNonManifold = false, compare = false;
   int threads = 0;
 };
 
@@ -239,6 +240,9 @@ int run(int argc, char** argv) {
   app.add_option("--background", f.background, "PNG background: white or transparent (default white)");
   app.add_option("--threads", f.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 4096));
   app.add_flag("--reject-non-manifold", f.rejectNonManifold, "fail on non-manifold input instead of splitting it");
+  app.add_flag("--compare", f.compare,
+               "write a comparison sheet instead: the shaded model and each line type side by side, labelled "
+               "(PNG only; --size is the size of one panel, default 512x512)");
   app.add_option("--stats", f.stats, "write render statistics (JSON) to FILE");
   app.add_option("--save-scene", f.saveScene, "write the scene as rendered (JSON) to FILE");
 
@@ -259,7 +263,10 @@ int run(int argc, char** argv) {
     if (ext == ".svg") formats.push_back(Format::Svg);
     else if (ext == ".png") formats.push_back(Format::Png);
     else throw UsageError("-o " + out + ": unknown output format '" + ext + "' (expected .svg or .png)");
+    if (f.compare && formats.back() != Format::Png)
+      throw UsageError("-o " + out + ": a comparison sheet (--compare) is written as .png only");
   }
+  if (f.compare && !f.stats.empty()) throw UsageError("--stats: not available with --compare");
 
   // Flags are checked against a scratch scene first, so a bad flag is a usage
   // error (2) whatever state the input file is in.
@@ -308,6 +315,22 @@ int run(int argc, char** argv) {
     } catch (const ParameterError& e) {
       throw UsageError(e.what());
     }
+  }
+
+  if (f.compare) {
+    ComparisonSheetOptions options;
+    options.panelWidth = app.count("--size") ? scene.output.width : 512;
+    options.panelHeight = app.count("--size") ? scene.output.height : 512;
+    const RasterImage sheet = renderComparisonSheet(session, scene, options);
+    for (const auto& out : f.outputs) {
+      writePng(sheet, out);
+      std::cout << "wrote " << out << "\n";
+    }
+    if (!f.saveScene.empty()) {
+      saveScene(scene, f.saveScene);
+      std::cout << "wrote " << f.saveScene << "\n";
+    }
+    return 0;
   }
 
   RenderResult result = session.render(scene);

@@ -281,6 +281,20 @@ TEST_F(Cli, LineTypeFlagsReachTheSavedScene) {
   EXPECT_EQ(creasePixels("120"), 0u);
 }
 
+TEST_F(Cli, CompareWritesOneLabelledSheetOfEveryType) {
+  write("m.obj", kOctahedron);
+  const Outcome r = run("m.obj --compare --size 96x96 -o sheet.png");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto sheet = photic::readPng((dir_ / "sheet.png").string());
+  // The shaded panel and one per comparison type, 96 px each, in a grid of
+  // ceil(sqrt(n)) columns: far larger than one panel in both directions.
+  EXPECT_GT(sheet.width, 3 * 96);
+  EXPECT_GT(sheet.height, 3 * 96);
+  EXPECT_GT(darkPixels(sheet), 1000u);
+  expectOneLineError(run("m.obj --compare -o sheet.svg"), 2, {"sheet.svg", "--compare"});
+  expectOneLineError(run("m.obj --compare -o s2.png --stats s.json"), 2, {"--stats"});
+}
+
 TEST_F(Cli, NoPartialOutputOnFailure) {
   write("m.obj", kOctahedron);
   // The second output's folder is missing: nothing at all is written.

@@ -21,6 +21,7 @@
 
 #include "photic/geometry/Geometry.h"
 #include "photic/lines/apparent_ridges.h"
+#include "photic/lines/ridges.h"
 #include "support/analytic_meshes.h"
 
 using namespace photic;
@@ -136,4 +137,43 @@ TEST(ApparentRidges, IrregularMeshStaysWithinACellAndIsThreadCountIndependent) {
   EXPECT_LT(m.ridgeError, cell);
   EXPECT_LT(m.valleyError, cell);
   EXPECT_NEAR(m.ridgeLength, 0.7, 0.1);
+}
+
+// Straight down a symmetric ridge the view-dependent curvature q1 and the
+// curvature κ_max have their maximum at the same place, the crest, so the
+// apparent ridge and the (view-independent) ridge are the same line there.
+TEST(ApparentRidges, EqualRidgesStraightDownASymmetricRidge) {
+  for (int n : {41, 81}) {
+    Geometry g(photic::testing::heightField(n, n / 2, -1, 1, -0.5, 0.5, ridge));
+    ApparentRidgeParameters crestOnly;
+    crestOnly.includeValleys = false;
+    const LineSet ar = apparentRidges(g, topDown(), crestOnly);
+    const LineSet r = ridges(g);
+    // Interior crest samples of each: the line x = x(y) they trace.
+    auto crest = [](const LineSet& set) {
+      std::vector<Vec3> p;
+      for (const auto& line : set.lines)
+        for (const auto& v : line.vertices)
+          if (std::abs(v.position.y) < 0.35 && std::abs(v.position.x - kX0) < kS / std::sqrt(2.0))
+            p.push_back(v.position);
+      return p;
+    };
+    const auto a = crest(ar), b = crest(r);
+    ASSERT_GT(a.size(), 10u);
+    ASSERT_GT(b.size(), 10u);
+    // Every sample of one lies on the other, to a small part of a cell.
+    auto farthest = [](const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
+      double worst = 0;
+      for (const Vec3& p : from) {
+        double best = 1e9;
+        for (const Vec3& q : to) best = std::min(best, std::abs(p.x - q.x) + (std::abs(p.y - q.y) < 0.03 ? 0 : 1e9));
+        worst = std::max(worst, best);
+      }
+      return worst;
+    };
+    const double cell = 2.0 / n;
+    const double d = std::max(farthest(a, b), farthest(b, a));
+    std::printf("n=%d: apparent ridge vs ridge on the crest: max |dx| = %.5f (cell %.4f)\n", n, d, cell);
+    EXPECT_LT(d, 0.25 * cell);
+  }
 }

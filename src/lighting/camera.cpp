@@ -60,4 +60,12 @@ Vec2 Projector::toPixel(Vec3 p) const {
 
 double Projector::depth(Vec3 p) const { return dot(p - camera_.eye, f_); }
 
+Projector::Ray Projector::rayThrough(Vec2 pixel) const {
+  // toPixel solved for the image-plane offsets at unit depth (perspective) or
+  // at the eye's plane (orthographic).
+  const double x = (pixel.x - 0.5 * width_) / pixelsPerUnit_, y = (0.5 * height_ - pixel.y) / pixelsPerUnit_;
+  if (camera_.isPerspective()) return {camera_.eye, normalized(f_ + x * r_ + y * u_)};
+  return {camera_.eye + x * r_ + y * u_, f_};
+}
+
 }  // namespace photic

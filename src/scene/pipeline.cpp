@@ -119,6 +119,13 @@ const Geometry& RenderSession::geometry() const {
   return *state_->geometry;
 }
 
+const OcclusionTester& RenderSession::occlusion() {
+  State& s = *state_;
+  if (!s.mesh) throw std::logic_error("RenderSession::occlusion() before prepare()");
+  if (!s.tester) s.tester = std::make_unique<OcclusionTester>(s.mesh->mesh);
+  return *s.tester;
+}
+
 void RenderSession::prepare(const Scene& scene) {
   State& s = *state_;
   const MeshKey key = meshKey(scene.mesh);
@@ -186,7 +193,8 @@ LightRig resolveLights(const SceneLights& sl, const TriMesh& mesh, const MeshTra
   rig.mainIntensity = sl.mainIntensity;
   for (std::size_t i = 0; i < sl.auxiliary.size(); ++i) {
     const SceneLight& in = sl.auxiliary[i];
-    const std::string name = "light " + std::to_string(i + 1);
+    if (!in.enabled) continue;
+    const std::string name = in.name.empty() ? "light " + std::to_string(i + 1) : "light '" + in.name + "'";
     AuxiliaryLight a;
     a.type = in.type;
     a.position = t.toNormalized(in.position);

@@ -205,6 +205,8 @@ void readCamera(Reader& parent, SceneCamera& c) {
 SceneLight readLight(const json& j, const std::string& where, const std::string& file) {
   SceneLight l;
   Reader r(j, where, file);
+  r.string("name", l.name);
+  r.boolean("enabled", l.enabled);
   r.enumeration("type", l.type, auxiliaryLightTypeFromString, "spot, point or directional");
   r.vec3("position", l.position);
   r.vec3("direction", l.direction);
@@ -328,6 +330,8 @@ ojson style(const LineStyle& s) {
 
 ojson light(const SceneLight& l) {
   ojson j;
+  j["name"] = l.name;
+  j["enabled"] = l.enabled;
   j["type"] = toString(l.type);
   j["position"] = vec(l.position);
   j["direction"] = vec(l.direction);

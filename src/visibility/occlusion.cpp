@@ -167,6 +167,33 @@ OcclusionTester::OcclusionTester(const TriMesh& mesh) : impl_(std::make_unique<I
 
 OcclusionTester::~OcclusionTester() = default;
 
+std::optional<OcclusionTester::Hit> OcclusionTester::intersect(Vec3 origin, Vec3 direction) const {
+  if (impl_->empty || !isFinite(origin) || !isFinite(direction) || squaredNorm(direction) == 0) return std::nullopt;
+  const Vec3 d = normalized(direction);
+  RTCRayHit rh{};
+  rh.ray.org_x = float(origin.x);
+  rh.ray.org_y = float(origin.y);
+  rh.ray.org_z = float(origin.z);
+  rh.ray.dir_x = float(d.x);
+  rh.ray.dir_y = float(d.y);
+  rh.ray.dir_z = float(d.z);
+  rh.ray.tnear = 0.f;
+  rh.ray.tfar = std::numeric_limits<float>::infinity();
+  rh.ray.mask = ~0u;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcIntersect1(impl_->scene, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  // Embree's (u, v) weight corners 1 and 2: p = (1-u-v) p0 + u p1 + v p2.
+  Hit hit;
+  hit.face = int(rh.hit.primID);
+  hit.barycentric = {1.0 - rh.hit.u - rh.hit.v, rh.hit.u, rh.hit.v};
+  hit.t = rh.ray.tfar;
+  hit.position = origin + hit.t * d;
+  return hit;
+}
+
 bool OcclusionTester::visible(Vec3 p, const Camera& camera, double offset) const {
   if (impl_->empty) return true;
   RTCRay ray;

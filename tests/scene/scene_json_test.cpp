@@ -85,7 +85,9 @@ Scene everyField() {
   spot.kc = 0.9, spot.kl = 0.1, spot.kq = 0.01;
   spot.cutoffDegrees = 40;
   spot.region = SphereRegion{{0.1, 0.2, 0.0}, 0.3};
+  spot.name = "left eye";
   SceneLight point;
+  point.enabled = false;
   point.type = AuxiliaryLight::Type::Point;
   point.position = {-1, 0.25, 3};
   point.region = VertexRegion{4, 8, 15, 16, 23, 42};
@@ -145,6 +147,8 @@ void expectSameScene(const Scene& a, const Scene& b) {
   ASSERT_EQ(a.lights.auxiliary.size(), b.lights.auxiliary.size());
   for (std::size_t i = 0; i < a.lights.auxiliary.size(); ++i) {
     const SceneLight &x = a.lights.auxiliary[i], &y = b.lights.auxiliary[i];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.enabled, y.enabled);
     EXPECT_EQ(x.type, y.type);
     EXPECT_EQ(x.position, y.position);
     EXPECT_EQ(x.direction, y.direction);

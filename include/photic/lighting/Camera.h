@@ -43,6 +43,13 @@ class Projector {
   Vec2 toPixel(Vec3 p) const;
   // Distance of p in front of the eye along the viewing axis (> 0 in front).
   double depth(Vec3 p) const;
+  // The inverse of toPixel: the ray of world points that land on `pixel`
+  // (perspective: from the eye; orthographic: from the image plane through
+  // the eye, along forward). `direction` is unit length.
+  struct Ray {
+    Vec3 origin, direction;
+  };
+  Ray rayThrough(Vec2 pixel) const;
   int width() const { return width_; }
   int height() const { return height_; }
 

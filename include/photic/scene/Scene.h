@@ -70,6 +70,8 @@ using VertexRegion = std::vector<int>;
 using LightRegion = std::variant<SphereRegion, VertexRegion>;
 
 struct SceneLight {
+  std::string name;     // shown in the GUI; "" = "light N"
+  bool enabled = true;  // a disabled light keeps its settings but lights nothing
   AuxiliaryLight::Type type = AuxiliaryLight::Type::Spot;
   Vec3 position{0, 0, 0};   // model coordinates (spot, point)
   // Spot: axis (zero = toward the region's centroid); directional: the

@@ -81,6 +81,8 @@ class RenderSession {
   // Valid after prepare()/render().
   const LoadedMesh& mesh() const;
   const Geometry& geometry() const;
+  // The ray-casting structure of the mesh, built on first use.
+  const OcclusionTester& occlusion();
 
  private:
   struct State;

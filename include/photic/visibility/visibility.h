@@ -6,6 +6,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -33,6 +34,15 @@ class OcclusionTester {
   // at least points.size().
   void visible(std::span<const Vec3> points, const Camera& camera, double offset,
                std::span<std::uint8_t> result) const;
+
+  // The first surface point along origin + t·direction, t > 0 (picking).
+  struct Hit {
+    int face = -1;
+    Vec3 barycentric;  // weights of the face's corners 0, 1, 2
+    Vec3 position;
+    double t = 0;
+  };
+  std::optional<Hit> intersect(Vec3 origin, Vec3 direction) const;
 
  private:
   struct Impl;

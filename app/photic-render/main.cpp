@@ -59,7 +59,7 @@ struct Flags {
   std::string input;
   std::vector<std::string> outputs;
   std::string size, view, eye, target, up, fov, ortho, lines, pelThreshold, smooth, background, stats, saveScene;
-  std::string shading, isophoteLevels;
+  std::string shading, isophoteLevels, smoothCurvatures;
   std::vector<std::string> lights, trims, thresholds;
   bool hidden = false, rejectNonManifold = false, compare = false;
   int threads = 0;
@@ -177,6 +177,11 @@ void applyFlags(const Flags& f, CLI::App& app, Scene& scene) {
       scene.shading.enabled = true;
     }
   }
+  if (given("--smooth-curvatures")) {
+    const double sigma = number(f.smoothCurvatures, "--smooth-curvatures");
+    if (sigma < 0 || sigma > 20) throw UsageError("--smooth-curvatures: SIGMA must be in 0..20 mean edge lengths (got " + f.smoothCurvatures + ")");
+    scene.geometry.curvatureSmoothing = sigma;
+  }
   if (given("--smooth-normals")) {
     scene.geometry.smoothNormals = true;
     scene.geometry.smoothingRadius = 0;
@@ -235,6 +240,8 @@ int run(int argc, char** argv) {
                                                         toString(kDefaultPelThreshold) + ")");
   app.add_flag("--smooth-normals{auto}", f.smooth,
                "bilateral normal smoothing; --smooth-normals=RADIUS in model units (default: automatic)");
+  app.add_option("--smooth-curvatures", f.smoothCurvatures,
+                 "Gaussian smoothing of curvatures before the curvature lines, SIGMA in mean edge lengths (0 = off)");
   app.add_option("--light", f.lights, "auxiliary light SPEC (repeatable, see below)");
   app.add_flag("--hidden", f.hidden, "also draw hidden lines (dashed grey, below the visible ones)");
   app.add_option("--background", f.background, "PNG background: white or transparent (default white)");

@@ -46,7 +46,10 @@ struct Scratch {
 }  // namespace
 
 Curvatures smoothCurvatures(const Geometry& geometry, double sigma) {
-  const Curvatures& K = geometry.curvatures();
+  return smoothCurvatures(geometry, geometry.curvatures(), sigma);
+}
+
+Curvatures smoothCurvatures(const Geometry& geometry, const Curvatures& K, double sigma) {
   if (!(sigma > 0)) return K;
   const auto& P = geometry.mesh().positions;
   const auto& N = geometry.vertexNormals();

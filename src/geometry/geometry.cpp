@@ -180,6 +180,8 @@ const Curvatures& Geometry::curvatures() const {
   cache_->curvatureOnce([&] {
     cache_->curvatures = detail::estimateCurvatures(mesh_, topology(), faceNormals(), vertexNormals(),
                                                     tangentFrames(), cornerAreas(), vertexAreas());
+    if (options_.curvatureSmoothing > 0)
+      cache_->curvatures = smoothCurvatures(*this, cache_->curvatures, options_.curvatureSmoothing);
   });
   return cache_->curvatures;
 }

@@ -145,11 +145,13 @@ void RenderSession::prepare(const Scene& scene) {
   }
 
   const bool sameGeometry = s.geometryKey && s.geometryKey->smoothNormals == scene.geometry.smoothNormals &&
-                            s.geometryKey->smoothingRadius == scene.geometry.smoothingRadius;
+                            s.geometryKey->smoothingRadius == scene.geometry.smoothingRadius &&
+                            s.geometryKey->curvatureSmoothing == scene.geometry.curvatureSmoothing;
   if (!s.geometry || !sameGeometry) {
     GeometryOptions options;
     options.smoothNormals = scene.geometry.smoothNormals;
     options.smoothingRadius = s.mesh->transform.lengthToNormalized(scene.geometry.smoothingRadius);
+    options.curvatureSmoothing = scene.geometry.curvatureSmoothing;
     s.geometryMs += timed([&] {
       auto geometry = std::make_unique<Geometry>(s.mesh->mesh, options);
       // Touch every lazily computed quantity the frame stages use, so their

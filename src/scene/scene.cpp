@@ -138,6 +138,10 @@ void validateScene(const Scene& s) {
   requireAtLeast(s.shading.ambient, 0, "shading.ambient");
   if (s.shading.ambient > 1) throw ParameterError("shading.ambient must be <= 1 (got " + str(s.shading.ambient) + ")");
   requireAtLeast(s.geometry.smoothingRadius, 0, "geometry.smoothing_radius");
+  requireAtLeast(s.geometry.curvatureSmoothing, 0, "geometry.curvature_smoothing");
+  if (s.geometry.curvatureSmoothing > 20)
+    throw ParameterError("geometry.curvature_smoothing must be <= 20 mean edge lengths (got " +
+                         str(s.geometry.curvatureSmoothing) + ")");
 
   const SceneCamera& c = s.camera;
   if (const auto* o = std::get_if<OrbitView>(&c.view)) {

@@ -278,6 +278,7 @@ Scene readScene(const json& root, const std::string& file, const std::string& ba
     Reader rg(*g, "geometry", file);
     rg.boolean("smooth_normals", s.geometry.smoothNormals);
     rg.number("smoothing_radius", s.geometry.smoothingRadius);
+    rg.number("curvature_smoothing", s.geometry.curvatureSmoothing);
     rg.finish();
   }
   readCamera(r, s.camera);
@@ -405,7 +406,9 @@ std::string toJson(const Scene& s, const std::string& baseDir) {
   ojson j;
   j["photic_scene"] = kFormatVersion;
   j["mesh"] = {{"path", relativeMeshPath(s.mesh.path, baseDir)}, {"reject_non_manifold", s.mesh.rejectNonManifold}};
-  j["geometry"] = {{"smooth_normals", s.geometry.smoothNormals}, {"smoothing_radius", s.geometry.smoothingRadius}};
+  j["geometry"] = {{"smooth_normals", s.geometry.smoothNormals},
+                   {"smoothing_radius", s.geometry.smoothingRadius},
+                   {"curvature_smoothing", s.geometry.curvatureSmoothing}};
 
   ojson cam;
   cam["projection"] = toString(s.camera.projection);

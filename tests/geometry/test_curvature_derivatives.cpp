@@ -172,3 +172,23 @@ TEST(CurvatureSmoothing, ReducesNoiseOnPerturbedTorus) {
   std::printf("[noisy torus] rms curvature error raw %.3e, smoothed (sigma 1.5) %.3e\n", raw, smooth);
   EXPECT_LT(smooth, 0.5 * raw);
 }
+
+// GeometryOptions::curvatureSmoothing makes the cached curvatures the smoothed
+// ones, so every curvature line type reads the same smoothed surface.
+TEST(CurvatureSmoothing, GeometryOptionCachesTheSmoothedCurvatures) {
+  const TriMesh m = photic::testing::torus(48, 24);
+  Geometry raw(m);
+  GeometryOptions o;
+  o.curvatureSmoothing = 1.5;
+  Geometry smooth(m, o);
+  const Curvatures expected = smoothCurvatures(raw, 1.5);
+  const Curvatures& got = smooth.curvatures();
+  ASSERT_EQ(got.k1.size(), expected.k1.size());
+  for (std::size_t v = 0; v < got.k1.size(); ++v) {
+    EXPECT_DOUBLE_EQ(got.k1[v], expected.k1[v]);
+    EXPECT_DOUBLE_EQ(got.k2[v], expected.k2[v]);
+  }
+  double differs = 0;
+  for (std::size_t v = 0; v < got.k1.size(); ++v) differs = std::max(differs, std::abs(got.k1[v] - raw.curvatures().k1[v]));
+  EXPECT_GT(differs, 1e-6);  // smoothing did something
+}

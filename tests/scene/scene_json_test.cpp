@@ -71,6 +71,7 @@ Scene everyField() {
   s.mesh.rejectNonManifold = true;
   s.geometry.smoothNormals = true;
   s.geometry.smoothingRadius = 0.0375;
+  s.geometry.curvatureSmoothing = 1.5;
   s.camera.view = OrbitView{12.5, -33.25, 2.75};
   s.camera.projection = Camera::Projection::Orthographic;
   s.camera.fovYDegrees = 47.5;
@@ -126,6 +127,7 @@ void expectSameScene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.mesh.rejectNonManifold, b.mesh.rejectNonManifold);
   EXPECT_EQ(a.geometry.smoothNormals, b.geometry.smoothNormals);
   EXPECT_EQ(a.geometry.smoothingRadius, b.geometry.smoothingRadius);
+  EXPECT_EQ(a.geometry.curvatureSmoothing, b.geometry.curvatureSmoothing);
   ASSERT_EQ(a.camera.view.index(), b.camera.view.index());
   if (const auto* o = std::get_if<OrbitView>(&a.camera.view)) {
     const auto& p = std::get<OrbitView>(b.camera.view);
@@ -410,6 +412,7 @@ TEST(SceneValidate, RejectsOutOfRangeValues) {
   rejects([](Scene& x) { x.visibility.refinementSteps = -1; }, "visibility.refinement_steps");
   rejects([](Scene& x) { x.mesh.path.clear(); }, "mesh.path");
   rejects([](Scene& x) { x.shading.toonBands = 0; }, "shading.toon_bands");
+  rejects([](Scene& x) { x.geometry.curvatureSmoothing = -1; }, "geometry.curvature_smoothing");
   rejects([](Scene& x) { x.shading.ambient = 1.5; }, "shading.ambient");
   rejects(
       [](Scene& x) {

@@ -45,6 +45,11 @@ struct GeometryOptions {
   // (2 × the mean edge length).
   bool smoothNormals = false;
   double smoothingRadius = 0;
+  // Gaussian smoothing of the shape operator before any curvature line is
+  // extracted (rtsc's option; curvature.h smoothCurvatures): σ in mean edge
+  // lengths, 0 = off. curvatures() and curvatureDerivatives() then describe
+  // the smoothed surface, so every curvature line type sees the same one.
+  double curvatureSmoothing = 0;
 };
 
 class Geometry {
@@ -78,7 +83,8 @@ class Geometry {
   const std::vector<double>& vertexAreas() const;
   // The per-face → per-vertex gradient operator of SPEC 1.4, in vertex frames.
   const VertexGradientOperator& vertexGradient() const;
-  // Shape operator, principal curvatures and directions per vertex (curvature.h).
+  // Shape operator, principal curvatures and directions per vertex
+  // (curvature.h), smoothed when GeometryOptions::curvatureSmoothing > 0.
   const Curvatures& curvatures() const;
   // Derivative tensor of curvatures() per vertex (curvature.h).
   const CurvatureDerivatives& curvatureDerivatives() const;

@@ -69,5 +69,7 @@ CurvatureDerivatives curvatureDerivatives(const Geometry& geometry, const Curvat
 // curvatures and directions are recomputed. sigma is in multiples of the mean
 // edge length; sigma <= 0 returns the unsmoothed curvatures.
 Curvatures smoothCurvatures(const Geometry& geometry, double sigma);
+// The same for any per-vertex shape operator in the geometry's frames.
+Curvatures smoothCurvatures(const Geometry& geometry, const Curvatures& curvatures, double sigma);
 
 }  // namespace photic

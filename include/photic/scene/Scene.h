@@ -37,6 +37,8 @@ struct SceneMesh {
 struct SceneGeometry {
   bool smoothNormals = false;
   double smoothingRadius = 0;  // MODEL units; 0 = automatic (2 × mean edge length)
+  // σ of the curvature smoothing in mean edge lengths (GeometryOptions), 0 = off.
+  double curvatureSmoothing = 0;
 };
 
 // Orbit around the bounding-box centre.

@@ -20,6 +20,7 @@
 #include "photic/core/memory.h"
 #include "photic/output/writers.h"
 #include "photic/scene/comparison.h"
+#include "photic/scene/light_design.h"
 #include "photic/scene/pipeline.h"
 #include "photic/scene/scene_io.h"
 #include "parse.h"
@@ -53,6 +54,13 @@ separated by spaces, coordinates in the model's own units:
                       radius; default 1,0,0
   cutoff=DEGREES      spot half-angle; default 0 = just cover the region
 
+--optimize-light 'TYPE GOAL region=CX,CY,CZ,R [intensity=K] [atten=KC,KL,KQ]'
+adds a light placed by the optimiser (SPEC 1.3, docs/optimal-light.md):
+TYPE spot, point or directional; GOAL add-detail (maximise the region's
+shading contrast) or remove-lines (minimise it); region as for --light (or
+vertices=I,J,...). The light is placed on a shell around the region's centroid,
+on its front side, and stored in the scene like any other light.
+
 Exit codes: 0 success, 1 bad input file, 2 bad usage. See docs/cli.md.)";
 
 struct Flags {
@@ -60,7 +68,7 @@ struct Flags {
   std::vector<std::string> outputs;
   std::string size, view, eye, target, up, fov, ortho, lines, pelThreshold, smooth, background, stats, saveScene;
   std::string shading, isophoteLevels, smoothCurvatures;
-  std::vector<std::string> lights, trims, thresholds;
+  std::vector<std::string> lights, trims, thresholds, optimizeLights;
   bool hidden = false, rejectNonManifold = false, compare = false;
   int threads = 0;
 };
@@ -195,6 +203,7 @@ void applyFlags(const Flags& f, CLI::App& app, Scene& scene) {
     scene.lights.auxiliary.clear();
     for (const auto& spec : f.lights) scene.lights.auxiliary.push_back(parseLight(spec));
   }
+  for (const auto& spec : f.optimizeLights) parseOptimizeLight(spec);  // checked here, placed after loading
   if (f.hidden) scene.output.hiddenLines = true;
   if (given("--background")) {
     if (f.background == "white") scene.output.background = Background::White;
@@ -243,6 +252,8 @@ int run(int argc, char** argv) {
   app.add_option("--smooth-curvatures", f.smoothCurvatures,
                  "Gaussian smoothing of curvatures before the curvature lines, SIGMA in mean edge lengths (0 = off)");
   app.add_option("--light", f.lights, "auxiliary light SPEC (repeatable, see below)");
+  app.add_option("--optimize-light", f.optimizeLights,
+                 "add an auxiliary light placed by the optimiser: 'TYPE GOAL region=CX,CY,CZ,R' (repeatable, see below)");
   app.add_flag("--hidden", f.hidden, "also draw hidden lines (dashed grey, below the visible ones)");
   app.add_option("--background", f.background, "PNG background: white or transparent (default white)");
   app.add_option("--threads", f.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 4096));
@@ -322,6 +333,32 @@ int run(int argc, char** argv) {
     } catch (const ParameterError& e) {
       throw UsageError(e.what());
     }
+  }
+
+  // Optimised lights (SPEC 1.3) join the scene as ordinary lights, so a saved
+  // scene re-renders without optimising again.
+  for (const auto& text : f.optimizeLights) {
+    const OptimizeLightSpec spec = parseOptimizeLight(text);
+    OptimizeOptions options;
+    options.intensity = spec.intensity;
+    options.kc = spec.kc, options.kl = spec.kl, options.kq = spec.kq;
+    const auto start = std::chrono::steady_clock::now();
+    DesignedLight d;
+    try {
+      d = designLight(session.geometry(), session.mesh().transform, regionVertices(session, scene, spec.region),
+                      spec.type, spec.goal, {}, nullptr, options);
+    } catch (const ParameterError& e) {
+      throw ParameterError("--optimize-light '" + text + "': " + e.what());
+    }
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    d.light.region = spec.region;  // keep the region as the user wrote it
+    d.light.name = toString(spec.goal) + " " + std::to_string(scene.lights.auxiliary.size() + 1);
+    scene.lights.auxiliary.push_back(d.light);
+    std::ostringstream msg;
+    msg << "optimised " << toString(spec.type) << " light (" << toString(spec.goal) << ") at " << d.light.position.x
+        << "," << d.light.position.y << "," << d.light.position.z << ": E = " << d.energy << " after "
+        << d.evaluations << " evaluations, " << ms << " ms";
+    std::cout << msg.str() << "\n";
   }
 
   if (f.compare) {

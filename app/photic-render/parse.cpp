@@ -56,22 +56,20 @@ std::pair<int, int> imageSize(const std::string& text) {
   return {w, h};
 }
 
-SceneLight parseLight(const std::string& spec) {
-  const std::string flag = "--light '" + spec + "'";
+namespace {
+std::vector<std::string> tokensOf(const std::string& spec, const std::string& flagName) {
   std::istringstream in(spec);
   std::vector<std::string> tokens;
   for (std::string t; in >> t;) tokens.push_back(t);
-  if (tokens.empty()) throw UsageError("--light: empty light specification");
-  SceneLight light;
-  std::size_t first = 0;
-  if (tokens[0].find('=') == std::string::npos) {
-    try {
-      light.type = auxiliaryLightTypeFromString(tokens[0]);
-    } catch (const std::exception& e) {
-      throw UsageError(flag + ": " + e.what());
-    }
-    first = 1;
-  }
+  if (tokens.empty()) throw UsageError(flagName + ": empty light specification");
+  return tokens;
+}
+
+// The key=value pairs of a light from tokens[first..]. `placed`: pos and dir
+// are allowed and required as the type needs them (--light); otherwise the
+// optimiser places the light and they are refused (--optimize-light).
+void readLightKeys(const std::vector<std::string>& tokens, std::size_t first, const std::string& flag, bool placed,
+                   SceneLight& light) {
   bool hasPos = false, hasDir = false, hasRegion = false;
   std::vector<std::string> seen;
   for (std::size_t i = first; i < tokens.size(); ++i) {
@@ -82,7 +80,9 @@ SceneLight parseLight(const std::string& spec) {
       throw UsageError(flag + ": '" + key + "' given twice");
     seen.push_back(key);
     const std::string where = flag + " " + key;
-    if (key == "pos" || key == "position") {
+    if (!placed && (key == "pos" || key == "position" || key == "dir" || key == "direction")) {
+      throw UsageError(flag + ": '" + key + "' is chosen by the optimiser");
+    } else if (key == "pos" || key == "position") {
       light.position = vec3(value, where);
       hasPos = true;
     } else if (key == "dir" || key == "direction") {
@@ -113,11 +113,54 @@ SceneLight parseLight(const std::string& spec) {
     }
   }
   if (!hasRegion) throw UsageError(flag + ": region=CX,CY,CZ,RADIUS is required");
+  if (!placed) return;
   if (light.type == AuxiliaryLight::Type::Directional && !hasDir)
     throw UsageError(flag + ": a directional light needs dir=X,Y,Z");
   if (light.type != AuxiliaryLight::Type::Directional && !hasPos)
     throw UsageError(flag + ": a " + toString(light.type) + " light needs pos=X,Y,Z");
+}
+
+AuxiliaryLight::Type lightType(const std::string& token, const std::string& flag) {
+  try {
+    return auxiliaryLightTypeFromString(token);
+  } catch (const std::exception& e) {
+    throw UsageError(flag + ": " + e.what());
+  }
+}
+}  // namespace
+
+SceneLight parseLight(const std::string& spec) {
+  const std::string flag = "--light '" + spec + "'";
+  const auto tokens = tokensOf(spec, "--light");
+  SceneLight light;
+  std::size_t first = 0;
+  if (tokens[0].find('=') == std::string::npos) {
+    light.type = lightType(tokens[0], flag);
+    first = 1;
+  }
+  readLightKeys(tokens, first, flag, true, light);
   return light;
+}
+
+OptimizeLightSpec parseOptimizeLight(const std::string& spec) {
+  const std::string flag = "--optimize-light '" + spec + "'";
+  const auto tokens = tokensOf(spec, "--optimize-light");
+  if (tokens.size() < 3 || tokens[0].find('=') != std::string::npos || tokens[1].find('=') != std::string::npos)
+    throw UsageError(flag + ": expected 'TYPE GOAL region=CX,CY,CZ,R ...' with GOAL add-detail or remove-lines");
+  SceneLight light;
+  light.type = lightType(tokens[0], flag);
+  OptimizeLightSpec out;
+  try {
+    out.goal = lightGoalFromString(tokens[1]);
+  } catch (const std::exception& e) {
+    throw UsageError(flag + ": " + e.what());
+  }
+  readLightKeys(tokens, 2, flag, false, light);
+  out.type = light.type;
+  out.region = light.region;
+  out.intensity = light.intensity;
+  out.kc = light.kc, out.kl = light.kl, out.kq = light.kq;
+  return out;
 }
 
 std::pair<LineType, std::string> typedValue(const std::string& text, const std::string& flag) {

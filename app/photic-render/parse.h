@@ -9,6 +9,7 @@
 #include "../common/cli_text.h"
 #include "photic/core/vec.h"
 #include "photic/scene/Scene.h"
+#include "photic/scene/light_design.h"
 
 namespace photic::cli {
 
@@ -21,6 +22,15 @@ Vec3 vec3(const std::string& text, const std::string& flag);
 std::pair<int, int> imageSize(const std::string& text);
 // 'spot pos=0.5,1,2 region=0.1,0.2,0,0.3 intensity=1.2 atten=1,0,0 cutoff=40'
 SceneLight parseLight(const std::string& spec);
+// --optimize-light 'spot add-detail region=CX,CY,CZ,R [intensity=K] [atten=KC,KL,KQ]'
+struct OptimizeLightSpec {
+  AuxiliaryLight::Type type = AuxiliaryLight::Type::Spot;
+  LightGoal goal = LightGoal::AddDetail;
+  LightRegion region;
+  double intensity = 1, kc = 1, kl = 0, kq = 0;
+};
+OptimizeLightSpec parseOptimizeLight(const std::string& spec);
+
 // TYPE=VALUE as --trim and --threshold take it; TYPE a scene line-type name.
 std::pair<LineType, std::string> typedValue(const std::string& text, const std::string& flag);
 

@@ -227,6 +227,12 @@ TEST_F(Cli, BadFlagValuesAreUsageErrors) {
       {"--isophote-levels 0.5,2", "--isophote-levels"},
       {"--isophote-levels ''", "--isophote-levels"},
       {"--shading phong", "--shading"},
+      {"--optimize-light 'spot region=0,0,0,0.5'", "--optimize-light"},
+      {"--optimize-light 'spot brighter region=0,0,0,0.5'", "brighter"},
+      {"--optimize-light 'laser add-detail region=0,0,0,0.5'", "laser"},
+      {"--optimize-light 'spot add-detail pos=1,2,3 region=0,0,0,0.5'", "pos"},
+      {"--optimize-light 'spot add-detail'", "region"},
+      {"--smooth-curvatures -1", "--smooth-curvatures"},
       {"--pel-threshold p120", "--pel-threshold"},
       {"--pel-threshold -1", "--pel-threshold"},
       {"--fov 0", "--fov"},
@@ -293,6 +299,29 @@ TEST_F(Cli, CompareWritesOneLabelledSheetOfEveryType) {
   EXPECT_GT(darkPixels(sheet), 1000u);
   expectOneLineError(run("m.obj --compare -o sheet.svg"), 2, {"sheet.svg", "--compare"});
   expectOneLineError(run("m.obj --compare -o s2.png --stats s.json"), 2, {"--stats"});
+}
+
+TEST_F(Cli, OptimizedLightIsPlacedOutsideOnTheRegionsSideAndSaved) {
+  write("m.obj", kOctahedron);
+  const Outcome r = run("m.obj -o a.svg --optimize-light 'spot add-detail region=1,0,0,0.5' --save-scene s.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("optimised spot light (add-detail)"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(readFile((dir_ / "s.json").string()));
+  ASSERT_EQ(j["lights"]["auxiliary"].size(), 1u);
+  const auto& light = j["lights"]["auxiliary"][0];
+  EXPECT_EQ(light["name"], "add-detail 1");
+  EXPECT_EQ(light["type"], "spot");
+  // The region is the vertex at +X: the light sits outside the unit
+  // octahedron, on the +X side (SPEC 1.3 constraints).
+  const double x = light["position"][0], y = light["position"][1], z = light["position"][2];
+  EXPECT_GT(x, 1.0);
+  EXPECT_GT(std::sqrt(x * x + y * y + z * z), 1.0);
+  // Re-rendering the saved scene needs no optimisation and gives the same drawing.
+  ASSERT_EQ(run("s.json -o b.svg").code, 0);
+  EXPECT_EQ(readFile((dir_ / "a.svg").string()), readFile((dir_ / "b.svg").string()));
+  // A region that holds no vertex names the flag.
+  expectOneLineError(run("m.obj -o c.svg --optimize-light 'point remove-lines region=5,5,5,0.1'"), 1,
+                     {"--optimize-light", "no vertex"});
 }
 
 TEST_F(Cli, NoPartialOutputOnFailure) {

@@ -205,6 +205,18 @@ TEST(Ridges, ResultIsIndependentOfThreadCount) {
   }
 }
 
+// The largest distance of a line vertex from the pair of horizontal circles
+// of radius rho at heights ±z (the torus's curvature-zero circles).
+double farthestFromCircles(const LineSet& L, double rho, double z) {
+  double off = 0;
+  for (const auto& l : L.lines)
+    for (const auto& v : l.vertices) {
+      const Vec3 p = v.position;
+      off = std::max(off, std::hypot(std::hypot(p.x, p.y) - rho, std::abs(p.z) - z));
+    }
+  return off;
+}
+
 // Torus: K = κ1 κ2 with κ2 = cos v/(R + r cos v) vanishes on the top and
 // bottom circles cos v = 0 (z = ±r, ρ = R). nv = 2·odd keeps vertices off them.
 TEST(CurvatureZeros, TorusGaussianZerosAreTopAndBottomCircles) {
@@ -214,12 +226,7 @@ TEST(CurvatureZeros, TorusGaussianZerosAreTopAndBottomCircles) {
     Geometry G(photic::testing::torus(2 * nv, nv, R, r));
     const LineSet L = gaussianCurvatureZeros(G);
     EXPECT_EQ(L.type, LineType::GaussianCurvatureZero);
-    double off = 0;
-    for (const auto& l : L.lines)
-      for (const auto& v : l.vertices) {
-        const Vec3 p = v.position;
-        off = std::max(off, std::hypot(std::hypot(p.x, p.y) - R, std::abs(p.z) - r));
-      }
+    const double off = farthestFromCircles(L, R, r);
     std::printf("[torus K = 0] nv=%d lines %zu, length %.4f (exact %.4f), max distance %.3e\n", nv, L.lines.size(),
                 L.totalLength(), 4 * M_PI * R, off);
     ASSERT_EQ(L.lines.size(), 2u);
@@ -240,12 +247,7 @@ TEST(CurvatureZeros, TorusMeanCurvatureZerosAreTheirClosedFormCircles) {
     Geometry G(photic::testing::torus(2 * nv, nv, R, r));
     const LineSet L = meanCurvatureZeros(G);
     EXPECT_EQ(L.type, LineType::MeanCurvatureZero);
-    double off = 0;
-    for (const auto& l : L.lines)
-      for (const auto& v : l.vertices) {
-        const Vec3 p = v.position;
-        off = std::max(off, std::hypot(std::hypot(p.x, p.y) - rho, std::abs(p.z) - z));
-      }
+    const double off = farthestFromCircles(L, rho, z);
     std::printf("[torus H = 0] nv=%d lines %zu, length %.4f (exact %.4f), max distance %.3e\n", nv, L.lines.size(),
                 L.totalLength(), 4 * M_PI * rho, off);
     ASSERT_EQ(L.lines.size(), 2u);

@@ -108,3 +108,40 @@ if(PHOTIC_BUILD_TESTS)
     endif()
   endforeach()
 endif()
+
+# ---- photic: the interactive GUI (app/photic, shaders/, tests/gui) ----------
+# BEGIN photic GUI block. Built when GLFW 3.3, OpenGL and Dear ImGui are found
+# (Debian: libglfw3-dev libimgui-dev; libimgui.a holds the GLFW and OpenGL3
+# backends). The shaders are embedded into the executable at build time.
+if(NOT PHOTIC_ONLY_MODULES)
+  find_package(glfw3 3.3 QUIET)
+  find_package(OpenGL QUIET COMPONENTS OpenGL)
+  pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
+  find_path(PHOTIC_IMGUI_BACKENDS imgui_impl_glfw.h PATHS ${IMGUI_INCLUDE_DIRS} /usr/include/imgui
+            PATH_SUFFIXES backends NO_DEFAULT_PATH)
+  if(glfw3_FOUND AND OpenGL_OpenGL_FOUND AND IMGUI_FOUND AND PHOTIC_IMGUI_BACKENDS)
+    file(GLOB PHOTIC_GUI_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+    set(PHOTIC_GUI_GENERATED ${PROJECT_BINARY_DIR}/generated/photic)
+    add_custom_command(OUTPUT ${PHOTIC_GUI_GENERATED}/photic_shaders.h
+      COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PHOTIC_GUI_GENERATED}/photic_shaders.h "-DSHADERS=${PHOTIC_GUI_SHADERS}"
+              -P ${PROJECT_SOURCE_DIR}/app/photic/embed_shaders.cmake
+      DEPENDS ${PHOTIC_GUI_SHADERS} ${PROJECT_SOURCE_DIR}/app/photic/embed_shaders.cmake
+      COMMENT "Embedding shaders/ into photic" VERBATIM)
+    file(GLOB PHOTIC_GUI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/photic/*.cpp)
+    add_executable(photic ${PHOTIC_GUI_SOURCES} ${PHOTIC_GUI_GENERATED}/photic_shaders.h)
+    target_include_directories(photic PRIVATE ${PHOTIC_GUI_GENERATED})
+    target_include_directories(photic SYSTEM PRIVATE ${PHOTIC_IMGUI_BACKENDS})
+    target_compile_definitions(photic PRIVATE PHOTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_compile_options(photic PRIVATE -Wall -Wextra)
+    target_link_libraries(photic PRIVATE photic_core glfw OpenGL::OpenGL PkgConfig::IMGUI)
+  else()
+    message(STATUS "photic (GUI) not built: needs GLFW 3.3, OpenGL and Dear ImGui (libglfw3-dev, libimgui-dev)")
+  endif()
+endif()
+# tests/gui becomes test_gui through the loop above; it runs the real program
+# (PHOTIC_GUI) and photic-render (PHOTIC_RENDER, from the environment).
+if(TARGET test_gui AND TARGET photic)
+  add_dependencies(test_gui photic)
+  target_compile_definitions(test_gui PRIVATE PHOTIC_GUI="$<TARGET_FILE:photic>")
+endif()
+# END photic GUI block

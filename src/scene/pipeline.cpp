@@ -97,7 +97,9 @@ struct RenderSession::State {
   std::optional<MeshKey> key;
   std::unique_ptr<LoadedMesh> mesh;
   std::optional<SceneGeometry> geometryKey;
-  std::unique_ptr<Geometry> geometry;
+  // Shared so that a worker (the GUI's optimiser) can keep the geometry it
+  // reads alive across a reload.
+  std::shared_ptr<const Geometry> geometry;
   std::unique_ptr<OcclusionTester> tester;
   std::optional<LightRig> rig;
   PreparedLights prepared;
@@ -117,6 +119,11 @@ const LoadedMesh& RenderSession::mesh() const {
 const Geometry& RenderSession::geometry() const {
   if (!state_->geometry) throw std::logic_error("RenderSession::geometry() before prepare()");
   return *state_->geometry;
+}
+
+std::shared_ptr<const Geometry> RenderSession::sharedGeometry() const {
+  if (!state_->geometry) throw std::logic_error("RenderSession::sharedGeometry() before prepare()");
+  return state_->geometry;
 }
 
 const OcclusionTester& RenderSession::occlusion() {

@@ -78,9 +78,15 @@ class RenderSession {
   // ParameterError (scene values that do not fit the mesh).
   RenderResult render(const Scene& scene);
 
-  // Valid after prepare()/render().
+  // Valid after prepare()/render(). render() and prepare() rebuild the mesh
+  // and geometry only when the scene's mesh (path, file time, cleaning) or
+  // geometry options change; otherwise these references stay valid and their
+  // const methods may be called from other threads while render() runs
+  // (Geometry's caches are thread-safe). A worker that must outlive a reload
+  // holds sharedGeometry().
   const LoadedMesh& mesh() const;
   const Geometry& geometry() const;
+  std::shared_ptr<const Geometry> sharedGeometry() const;
   // The ray-casting structure of the mesh, built on first use.
   const OcclusionTester& occlusion();
 

@@ -1,0 +1,166 @@
+// The state of the photic GUI and every command that changes it.
+//
+// The UI is a function of this state: panels, the viewport and the script
+// runner read it and call the functions below, never touching the scene
+// directly. Every edit of the drawing goes through SceneHistory as one named
+// command, after the edited scene has been rendered once (the render is the
+// validation: a ParameterError from a bad value or a light region that fits
+// no vertex is thrown before anything is committed, so the previous scene
+// stays intact). Commands throw on failure; the UI turns the exception into
+// a banner, the script runner into `photic: error: SCRIPT:LINE: ...`.
+//
+// The view (SceneCamera) is kept beside the history, not in it: orbiting is
+// not an edit an artist wants to undo step by step. It is still part of the
+// scene that is saved, exported and autosaved, and a changed view makes the
+// document dirty. See docs/gui.md ("Decisions").
+#pragma once
+#include <chrono>
+#include <cstdint>
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "light_tool.h"
+#include "line_overlay.h"
+#include "photic/scene/history.h"
+#include "photic/scene/picking.h"
+#include "photic/scene/pipeline.h"
+
+namespace photic::gui {
+
+enum class Tool { Orbit, Brush, Erase, Light };
+const char* toolName(Tool tool);
+
+struct Banner {
+  std::string text;
+  bool error = true;
+};
+
+// What the last viewport render produced, and for which state.
+struct ViewRender {
+  std::optional<RenderResult> result;
+  std::uint64_t revision = ~0ull;  // AppState::revision it was made for
+  Viewport viewport;
+  LineOverlay overlay;  // the lines as the view shows them
+  double renderMs = 0;  // session.render() wall time
+  std::uint64_t serial = 0;  // counts the renders kept, so the viewport knows a new one came
+};
+
+struct AppState {
+  SceneHistory history;
+  SceneCamera view;       // the live view (outside undo, see above)
+  SceneCamera savedView;  // the view of the file on disk, for dirty()
+  SceneCamera lastGoodView;  // the last view that rendered, restored when one fails
+  // Shared with a running light optimisation, which reads its geometry: a
+  // newly opened file gets a fresh session, so the old one stays alive until
+  // the worker has let go of it.
+  std::shared_ptr<RenderSession> session;
+  bool hasDocument = false;
+  std::string documentPath;  // the scene file saved to / loaded from ("" = not saved yet)
+  std::string openedPath;    // what was opened (mesh or scene), for the title
+
+  Tool tool = Tool::Orbit;
+  double brushRadiusPixels = 24;
+  double lightRadiusModel = 0;     // light tool disc radius; 0 = 5 % of the bounding radius
+  std::vector<int> selection;      // brush region, sorted vertex ids
+  int selectedLight = -1;          // index into lights.auxiliary, -1 = none
+  AuxiliaryLight::Type newLightType = AuxiliaryLight::Type::Spot;
+  LightGoal newLightGoal = LightGoal::AddDetail;
+  LightTool lightTool;
+
+  // Viewport-only display choices (not part of the scene).
+  bool ghostShading = true;  // shade the model lightly when the scene has no shading
+  bool showGizmos = true;
+
+  Viewport viewport{640, 480};  // the size lines are rendered at (the 3D view)
+  std::uint64_t revision = 0;   // bumped by every change of what the view shows
+  std::uint64_t regionRevision = 0;  // bumped when a tinted region (selection, light regions) may change
+  std::uint64_t meshRevision = 0;    // bumped when a new session (mesh) is opened
+  ViewRender render;
+
+  std::vector<Banner> banners;
+  std::uint64_t errorCount = 0;  // error banners ever shown (the script runner fails on new ones)
+  int lightRunsFinished = 0;     // optimisations that ended, whichever way
+  std::string lastLightError;    // why the last one did not add a light ("" = it did)
+  std::optional<std::chrono::steady_clock::time_point> lastAutosave;
+  std::uint64_t autosavedRevision = ~0ull;
+};
+
+// history.current() with the live view: the scene that is drawn, saved and exported.
+Scene currentScene(const AppState& state);
+bool dirty(const AppState& state);
+// The model units of one working-space unit (the bounding radius), 1 before a mesh is loaded.
+double boundingRadius(const AppState& state);
+double lightDiscRadius(const AppState& state);  // the effective light tool radius (model units)
+
+// The scene the viewport renders: `scene` at the viewport's size, without the
+// software shading underlay (the viewport shades with OpenGL).
+Scene viewportScene(const Scene& scene, Viewport viewport);
+
+// ---- documents -------------------------------------------------------------
+// Opens a mesh (.obj .off .ply .stl .om: a new default scene) or a scene
+// (.json). Throws InputError/ParameterError and leaves the state as it was.
+void openDocument(AppState& state, const std::string& path);
+// Atomic write of the current scene; marks it saved and remembers the path.
+void saveDocument(AppState& state, const std::string& path);
+// The exported drawing is the pipeline's on the scene as saved (a JSON round
+// trip of the current scene, its own output size): byte-identical to
+// `photic-render SAVED.json -o PATH`. The extension picks SVG or PNG.
+void exportDrawing(AppState& state, const std::string& path);
+
+// ---- edits (each one undoable command) ---------------------------------------
+// Renders `next` to validate it, then applies it to the history. The camera
+// of `next` is ignored (see setView). Throws without changing anything.
+void commit(AppState& state, const std::string& name, Scene next, const std::string& mergeKey = {});
+void undo(AppState& state);
+void redo(AppState& state);
+
+void setLineEnabled(AppState& state, LineType type, bool on);
+void setThreshold(AppState& state, LineType type, const std::string& text, const std::string& mergeKey = {});
+void setTrim(AppState& state, LineType type, double trim, const std::string& mergeKey = {});
+// "none" switches the shaded underlay off; otherwise a style name.
+void setShading(AppState& state, const std::string& style);
+void setHiddenLines(AppState& state, bool on);
+void setExportSize(AppState& state, int width, int height);
+void deleteLight(AppState& state, int index);
+
+// ---- view (outside undo) ---------------------------------------------------
+void setView(AppState& state, const SceneCamera& camera);
+void setOrbitView(AppState& state, double azimuthDegrees, double elevationDegrees);
+void resetView(AppState& state);
+void setProjection(AppState& state, Camera::Projection projection);
+
+// ---- selection and lights --------------------------------------------------
+// The brush at a viewport pixel: paints (or erases) the vertices under it.
+void brushAt(AppState& state, Vec2 pixel, bool erase);
+void growSelection(AppState& state, int rings);  // rings < 0 shrinks
+void clearSelection(AppState& state);
+// Starts the optimiser for the selection / for the disc around a clicked
+// surface point. Returns false (with a banner) when nothing is under the pixel.
+void addLightForSelection(AppState& state);
+bool addLightAtPixel(AppState& state, Vec2 pixel);
+// Called every frame: commits a finished optimisation, reports a failed one.
+// Returns true when a light was added.
+bool pollLightTool(AppState& state);
+
+// ---- messages and housekeeping ----------------------------------------------
+void reportError(AppState& state, const std::string& text);
+void reportInfo(AppState& state, const std::string& text);
+// Renders the viewport scene when it is out of date; errors go to a banner
+// and the last good view is kept.
+void updateViewRender(AppState& state);
+
+// The same in two halves, so the frame loop can draw the mesh with OpenGL
+// while the pipeline computes the lines on other threads. Between begin and
+// end nothing may use the session but const reads of its mesh and geometry
+// (no commit, no render): the frame loop runs the panels before begin.
+struct PendingViewRender {
+  std::future<ViewRender> result;
+  SceneCamera view;  // the view it was started for
+};
+std::optional<PendingViewRender> beginViewRender(AppState& state);
+void endViewRender(AppState& state, std::optional<PendingViewRender> pending);
+
+}  // namespace photic::gui

@@ -1,0 +1,177 @@
+// The named edits the panels and the script share, the brush selection and
+// the light tools. Each scene edit is a copy of history.current() with one
+// change, handed to commit() (app_state.cpp).
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
+#include "app_state.h"
+#include "photic/core/error.h"
+#include "photic/geometry/geodesic.h"
+#include "photic/lines/strength.h"
+#include "photic/render/shading.h"
+
+namespace photic::gui {
+
+namespace {
+
+Scene editable(const AppState& state) { return state.history.current(); }
+
+std::string lightLabel(const SceneLight& light, std::size_t index) {
+  return light.name.empty() ? "light " + std::to_string(index + 1) : light.name;
+}
+
+}  // namespace
+
+void setLineEnabled(AppState& state, LineType type, bool on) {
+  Scene next = editable(state);
+  next.lineType(type).enabled = on;
+  commit(state, std::string(on ? "Show " : "Hide ") + toString(type), next);
+}
+
+void setThreshold(AppState& state, LineType type, const std::string& text, const std::string& mergeKey) {
+  const StrengthThreshold t = parseStrengthThreshold(text);
+  const bool percentile = t.mode == StrengthThreshold::Mode::Percentile;
+  // The same range photic-render accepts for --threshold.
+  if (!std::isfinite(t.value) || t.value < 0 || (percentile && t.value > 100))
+    throw ParameterError(toString(type) + " threshold: expected a strength >= 0 or pPERCENTILE with 0..100 (got '" +
+                         text + "')");
+  Scene next = editable(state);
+  next.lineType(type).threshold = t;
+  commit(state, "Set " + toString(type) + " threshold", next, mergeKey);
+}
+
+void setTrim(AppState& state, LineType type, double trim, const std::string& mergeKey) {
+  if (!hasTrim(type)) throw ParameterError(toString(type) + " has no trim");
+  if (!std::isfinite(trim) || trim < 0) throw ParameterError(toString(type) + " trim must be a number >= 0");
+  Scene next = editable(state);
+  next.lineType(type).trim = trim;
+  commit(state, "Set " + toString(type) + " trim", next, mergeKey);
+}
+
+void setShading(AppState& state, const std::string& style) {
+  Scene next = editable(state);
+  if (style == "none") {
+    next.shading.enabled = false;
+  } else {
+    next.shading.style = shadingStyleFromString(style);
+    next.shading.enabled = true;
+  }
+  commit(state, "Shading " + style, next);
+}
+
+void setHiddenLines(AppState& state, bool on) {
+  Scene next = editable(state);
+  next.output.hiddenLines = on;
+  commit(state, on ? "Show hidden lines" : "Hide hidden lines", next);
+}
+
+void setExportSize(AppState& state, int width, int height) {
+  Scene next = editable(state);
+  next.output.width = width;
+  next.output.height = height;
+  commit(state, "Export size " + std::to_string(width) + "x" + std::to_string(height), next);
+}
+
+void deleteLight(AppState& state, int index) {
+  Scene next = editable(state);
+  auto& lights = next.lights.auxiliary;
+  if (index < 0 || index >= static_cast<int>(lights.size()))
+    throw ParameterError("no light " + std::to_string(index + 1) + " to delete (the scene has " +
+                         std::to_string(lights.size()) + ")");
+  const std::string label = lightLabel(lights[index], index);
+  lights.erase(lights.begin() + index);
+  commit(state, "Delete " + label, next);
+  if (state.selectedLight >= static_cast<int>(lights.size())) state.selectedLight = static_cast<int>(lights.size()) - 1;
+}
+
+void brushAt(AppState& state, Vec2 pixel, bool erase) {
+  if (!state.hasDocument) throw ParameterError("no model is open");
+  const std::vector<int> hit =
+      brushVertices(*state.session, currentScene(state), state.viewport, pixel, state.brushRadiusPixels);
+  if (hit.empty()) return;
+  std::vector<int> out;
+  if (erase)
+    std::set_difference(state.selection.begin(), state.selection.end(), hit.begin(), hit.end(), std::back_inserter(out));
+  else
+    std::set_union(state.selection.begin(), state.selection.end(), hit.begin(), hit.end(), std::back_inserter(out));
+  if (out != state.selection) {
+    state.selection = std::move(out);
+    ++state.regionRevision;
+  }
+}
+
+void growSelection(AppState& state, int rings) {
+  if (!state.hasDocument) throw ParameterError("no model is open");
+  if (state.selection.empty()) throw ParameterError("nothing is selected: paint a region with the brush first");
+  state.selection = growRegion(state.session->geometry(), state.selection, rings);
+  ++state.regionRevision;
+  if (state.selection.empty()) reportInfo(state, "the selection was narrower than the rings removed and is now empty");
+}
+
+void clearSelection(AppState& state) {
+  if (state.selection.empty()) return;
+  state.selection.clear();
+  ++state.regionRevision;
+}
+
+namespace {
+void startLight(AppState& state, std::vector<int> region) {
+  if (state.lightTool.running()) throw ParameterError("a light is already being optimised (cancel it first)");
+  state.lightTool.start(state.session, std::move(region), state.newLightType, state.newLightGoal);
+}
+}  // namespace
+
+void addLightForSelection(AppState& state) {
+  if (!state.hasDocument) throw ParameterError("no model is open");
+  if (state.selection.empty())
+    throw ParameterError("add light: paint a region first (brush tool), or click the model with the light tool");
+  startLight(state, state.selection);
+}
+
+bool addLightAtPixel(AppState& state, Vec2 pixel) {
+  if (!state.hasDocument) throw ParameterError("no model is open");
+  const auto point = pickSurface(*state.session, currentScene(state), state.viewport, pixel);
+  if (!point) return false;
+  const double radius = state.session->mesh().transform.lengthToNormalized(lightDiscRadius(state));
+  std::vector<int> region = geodesicDisc(state.session->geometry(), *point, radius);
+  // The disc is shown as the selection while the optimiser runs.
+  state.selection = region;
+  ++state.regionRevision;
+  startLight(state, std::move(region));
+  return true;
+}
+
+bool pollLightTool(AppState& state) {
+  auto outcome = state.lightTool.poll();
+  if (!outcome) return false;
+  ++state.lightRunsFinished;
+  state.lastLightError.clear();
+  if (outcome->cancelled) {
+    state.lastLightError = "the optimisation was cancelled";
+    reportInfo(state, "add light: " + state.lastLightError);
+    return false;
+  }
+  if (!outcome->light) {
+    state.lastLightError = outcome->error;
+    reportError(state, "add light: " + outcome->error);
+    return false;
+  }
+  Scene next = editable(state);
+  SceneLight light = *outcome->light;
+  const std::size_t index = next.lights.auxiliary.size();
+  if (light.name.empty()) light.name = toString(light.type) + " " + std::to_string(index + 1);
+  next.lights.auxiliary.push_back(light);
+  try {
+    commit(state, "Add " + light.name + " (" + toString(outcome->goal) + ")", next);
+  } catch (const std::exception& e) {
+    state.lastLightError = e.what();
+    reportError(state, std::string("add light: ") + e.what());
+    return false;
+  }
+  state.selectedLight = static_cast<int>(index);
+  clearSelection(state);
+  return true;
+}
+
+}  // namespace photic::gui

@@ -1,0 +1,238 @@
+// The side panel: tools, line types, shading/geometry/export settings.
+// Lights are in panels_lights.cpp. Every widget shows history.current() and
+// hands a change to an AppState command (one undo step per gesture).
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <cstdio>
+#include <sstream>
+
+#include "photic/core/error.h"
+#include "photic/lines/extract.h"
+#include "photic/lines/strength.h"
+#include "ui.h"
+
+namespace photic::gui {
+
+namespace {
+
+void colorFromHex(const std::string& hex, float out[3]) {
+  Rgb c{0, 0, 0};
+  try {
+    c = parseColor(hex);
+  } catch (...) {
+  }
+  out[0] = float(c.r);
+  out[1] = float(c.g);
+  out[2] = float(c.b);
+}
+
+std::string hexFromColor(const float c[3]) {
+  char buf[8];
+  auto byte = [](float v) { return int(v < 0 ? 0 : v > 1 ? 255 : v * 255 + 0.5f); };
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", byte(c[0]), byte(c[1]), byte(c[2]));
+  return buf;
+}
+
+std::string levelsText(const std::vector<double>& levels) {
+  std::ostringstream out;
+  for (std::size_t i = 0; i < levels.size(); ++i) out << (i ? "," : "") << levels[i];
+  return levels.empty() ? "0.25,0.5,0.75" : out.str();
+}
+
+std::vector<double> parseLevels(const std::string& text) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (used == 0 || (used < item.size() && item.find_first_not_of(' ', used) != std::string::npos))
+      throw ParameterError("isophote levels: '" + item + "' is not a number");
+    if (v < -1 || v > 1) throw ParameterError("isophote levels must lie in [-1, 1] (got " + item + ")");
+    out.push_back(v);
+  }
+  if (out.empty()) throw ParameterError("isophote levels: give at least one level");
+  return out;
+}
+
+const LineTypeStats* statsOf(const AppState& state, LineType type) {
+  if (!state.render.result) return nullptr;
+  for (const auto& s : state.render.result->lines)
+    if (s.type == type) return &s;
+  return nullptr;
+}
+
+void lineStyleWidgets(Ui& ui, AppState& state, LineType type, bool hidden) {
+  const LineTypeSettings& settings = state.history.current().lineType(type);
+  const LineStyle& style = hidden ? settings.hidden : settings.visible;
+  const std::string what = toString(type) + (hidden ? " hidden" : "");
+  float color[3];
+  colorFromHex(style.color, color);
+  const bool recolored = ImGui::ColorEdit3(hidden ? "hidden colour" : "colour", color, ImGuiColorEditFlags_NoInputs);
+  const std::string colorKey = gestureKey(ui, what + " colour");
+  if (recolored)
+    guard(state, [&] {
+      Scene next = state.history.current();
+      (hidden ? next.lineType(type).hidden : next.lineType(type).visible).color = hexFromColor(color);
+      commit(state, "Colour of " + what, next, colorKey);
+    });
+  float width = float(style.width);
+  ImGui::SetNextItemWidth(120);
+  const bool changed = ImGui::DragFloat(hidden ? "hidden width" : "width", &width, 0.05f, 0.0f, 20.0f, "%.2f px");
+  const std::string key = gestureKey(ui, what + " width");
+  if (changed)
+    guard(state, [&] {
+      Scene next = state.history.current();
+      (hidden ? next.lineType(type).hidden : next.lineType(type).visible).width = width;
+      commit(state, "Width of " + what, next, key);
+    });
+}
+
+void lineTypeRow(Ui& ui, AppState& state, LineType type) {
+  const int index = int(type);
+  const LineTypeSettings& settings = state.history.current().lineType(type);
+  ImGui::PushID(index);
+  bool on = settings.enabled;
+  if (ImGui::Checkbox(toString(type).c_str(), &on)) guard(state, [&] { setLineEnabled(state, type, on); });
+  if (const LineTypeStats* s = statsOf(state, type)) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("%zu", s->visiblePieces);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%zu polylines of %zu candidates; %zu visible and %zu hidden pieces; threshold %.4g",
+                        s->polylines, s->candidates, s->visiblePieces, s->hiddenPieces, s->threshold);
+  }
+  if (on && ImGui::TreeNode("settings")) {
+    lineStyleWidgets(ui, state, type, false);
+    if (state.history.current().output.hiddenLines) lineStyleWidgets(ui, state, type, true);
+
+    // Threshold as text: an absolute strength "0.3" or a percentile "p60" (strength.h).
+    std::string& text = ui.thresholdText[index];
+    if (ui.editingThreshold != index) text = toString(settings.threshold);
+    ImGui::SetNextItemWidth(120);
+    ImGui::InputText("threshold", &text);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("strength threshold: an absolute value (0.3) or a percentile (p60)");
+    if (ImGui::IsItemActive()) ui.editingThreshold = index;
+    if (ImGui::IsItemDeactivated()) {
+      ui.editingThreshold = -1;
+      if (text != toString(settings.threshold)) guard(state, [&] { setThreshold(state, type, text); });
+    }
+
+    if (hasTrim(type)) {
+      float trim = float(settings.trim);
+      ImGui::SetNextItemWidth(120);
+      const bool changed = ImGui::DragFloat("trim", &trim, float(std::max(1e-5, defaultTrim(type) * 0.02)), 0.0f,
+                                            1e6f, "%.5g");
+      const std::string key = gestureKey(ui, toString(type) + " trim");
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (default %g)", trimMeaning(type), defaultTrim(type));
+      if (changed) guard(state, [&] { setTrim(state, type, trim, key); });
+    }
+    if (type == LineType::Isophote) {
+      std::string& levels = ui.levelsText[index];
+      if (ui.editingLevels != index) levels = levelsText(settings.levels);
+      ImGui::SetNextItemWidth(160);
+      ImGui::InputText("levels", &levels);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("values of f = n.l in [-1, 1], comma-separated");
+      if (ImGui::IsItemActive()) ui.editingLevels = index;
+      if (ImGui::IsItemDeactivated()) {
+        ui.editingLevels = -1;
+        if (levels != levelsText(settings.levels))
+          guard(state, [&] {
+            Scene next = state.history.current();
+            next.lineType(type).levels = parseLevels(levels);
+            commit(state, "Isophote levels", next);
+          });
+      }
+    }
+    ImGui::TreePop();
+  }
+  ImGui::PopID();
+}
+
+}  // namespace
+
+void drawSidePanel(Ui& ui, AppState& state, double x, double y, double width, double height) {
+  ImGui::SetNextWindowPos(ImVec2(float(x), float(y)));
+  ImGui::SetNextWindowSize(ImVec2(float(width), float(height)));
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                 ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoBringToFrontOnFocus;
+  ImGui::Begin("side panel", nullptr, flags);
+  if (!state.hasDocument) {
+    ImGui::TextWrapped("No model open. Open a mesh or scene with File > Open (Ctrl+O), or drop a file on the window.");
+    ImGui::End();
+    return;
+  }
+  if (ImGui::CollapsingHeader("Tools", ImGuiTreeNodeFlags_DefaultOpen)) drawToolsSection(ui, state);
+  if (ImGui::CollapsingHeader("Lines", ImGuiTreeNodeFlags_DefaultOpen)) drawLinesSection(ui, state);
+  if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) drawLightsSection(ui, state);
+  if (ImGui::CollapsingHeader("Shading, geometry, export", ImGuiTreeNodeFlags_DefaultOpen)) drawSceneSection(ui, state);
+  ImGui::End();
+}
+
+void drawToolsSection(Ui& /*ui*/, AppState& state) {
+  int tool = int(state.tool);
+  ImGui::RadioButton("orbit (O)", &tool, int(Tool::Orbit));
+  ImGui::SameLine(130);
+  ImGui::RadioButton("brush (B)", &tool, int(Tool::Brush));
+  ImGui::RadioButton("light (L)", &tool, int(Tool::Light));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("click the model: an optimised light for the disc around the point");
+  ImGui::SameLine(130);
+  ImGui::RadioButton("erase (E)", &tool, int(Tool::Erase));
+  state.tool = Tool(tool);
+  if (state.tool == Tool::Brush || state.tool == Tool::Erase) {
+    float r = float(state.brushRadiusPixels);
+    ImGui::SetNextItemWidth(160);
+    if (ImGui::SliderFloat("brush radius", &r, 1, 200, "%.0f px")) state.brushRadiusPixels = r;
+  }
+  if (state.tool == Tool::Light) {
+    float r = float(lightDiscRadius(state));
+    const float b = float(boundingRadius(state));
+    ImGui::SetNextItemWidth(160);
+    if (ImGui::DragFloat("disc radius", &r, b * 0.002f, b * 0.001f, b, "%.4g")) state.lightRadiusModel = r;
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("geodesic radius of the region a click lights, in model units (bounding radius %.4g)", b);
+  }
+  ImGui::Text("selection: %zu vertices", state.selection.size());
+  ImGui::BeginDisabled(state.selection.empty());
+  if (ImGui::Button("grow ring")) guard(state, [&] { growSelection(state, 1); });
+  ImGui::SameLine();
+  if (ImGui::Button("shrink ring")) guard(state, [&] { growSelection(state, -1); });
+  ImGui::SameLine();
+  if (ImGui::Button("clear")) clearSelection(state);
+  ImGui::EndDisabled();
+
+  ImGui::Separator();
+  int projection = int(state.view.projection);
+  bool projectionChanged = ImGui::RadioButton("persp.", &projection, int(Camera::Projection::Perspective));
+  ImGui::SameLine();
+  projectionChanged |= ImGui::RadioButton("ortho (P)", &projection, int(Camera::Projection::Orthographic));
+  if (projectionChanged) setProjection(state, Camera::Projection(projection));
+  ImGui::SameLine();
+  if (ImGui::SmallButton("reset (R)")) resetView(state);
+  if (state.view.projection == Camera::Projection::Perspective) {
+    float fov = float(state.view.fovYDegrees);
+    ImGui::SetNextItemWidth(160);
+    if (ImGui::SliderFloat("field of view", &fov, 5, 120, "%.1f deg")) {
+      SceneCamera c = state.view;
+      c.fovYDegrees = fov;
+      setView(state, c);
+    }
+  }
+  ImGui::Checkbox("pale shading when unshaded", &state.ghostShading);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("view only: the drawing has no shading, the model is shown pale so it can be seen and painted");
+  if (ImGui::Checkbox("light markers and regions", &state.showGizmos)) ++state.regionRevision;
+}
+
+void drawLinesSection(Ui& ui, AppState& state) {
+  for (LineType type : sceneLineTypes()) lineTypeRow(ui, state, type);
+  bool hidden = state.history.current().output.hiddenLines;
+  if (ImGui::Checkbox("hidden lines (dashed, below)", &hidden)) guard(state, [&] { setHiddenLines(state, hidden); });
+}
+
+}  // namespace photic::gui

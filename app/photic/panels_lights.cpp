@@ -1,0 +1,162 @@
+// The Lights section: the auxiliary lights of the scene and "Add light".
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "gizmos.h"
+#include "ui.h"
+
+namespace photic::gui {
+
+namespace {
+
+const char* kTypes[] = {"spot", "point", "directional"};
+
+// One undoable edit of light `index`.
+template <class F>
+void editLight(AppState& state, int index, const std::string& name, const std::string& key, F change) {
+  guard(state, [&] {
+    Scene next = state.history.current();
+    change(next.lights.auxiliary.at(index));
+    commit(state, name, next, key);
+  });
+}
+
+bool dragDouble(const char* label, double* v, float speed, double lo, double hi, const char* format) {
+  ImGui::SetNextItemWidth(140);
+  return ImGui::DragScalar(label, ImGuiDataType_Double, v, speed, &lo, &hi, format);
+}
+
+void lightDetails(Ui& ui, AppState& state, int index) {
+  const SceneLight light = state.history.current().lights.auxiliary[index];  // a copy: edits below replace the scene
+  const std::string id = "light " + std::to_string(index);
+  const std::string label = light.name.empty() ? "light " + std::to_string(index + 1) : light.name;
+
+  std::string name = light.name;
+  ImGui::SetNextItemWidth(180);
+  ImGui::InputText("name", &name);
+  if (ImGui::IsItemDeactivatedAfterEdit() && name != light.name)
+    editLight(state, index, "Rename " + label, "", [&](SceneLight& l) { l.name = name; });
+
+  bool enabled = light.enabled;
+  if (ImGui::Checkbox("enabled", &enabled))
+    editLight(state, index, std::string(enabled ? "Enable " : "Disable ") + label, "",
+              [&](SceneLight& l) { l.enabled = enabled; });
+  ImGui::SameLine();
+  int type = int(light.type);
+  ImGui::SetNextItemWidth(110);
+  if (ImGui::Combo("type", &type, kTypes, 3))
+    editLight(state, index, "Type of " + label, "", [&](SceneLight& l) {
+      l.type = AuxiliaryLight::Type(type);
+      // A directional light needs a direction: toward the region from where the light was.
+      if (l.type == AuxiliaryLight::Type::Directional && squaredNorm(l.direction) == 0) {
+        for (const auto& m : lightMarkers(state))
+          if (m.index == index)
+            l.direction = normalized(m.centroid - state.session->mesh().transform.toNormalized(l.position));
+        if (squaredNorm(l.direction) == 0) l.direction = {0, 0, -1};
+      }
+    });
+
+  double intensity = light.intensity;
+  bool changed = dragDouble("intensity", &intensity, 0.01f, 0.0, 100.0, "%.3f");
+  std::string key = gestureKey(ui, id + " intensity");
+  if (changed) editLight(state, index, "Intensity of " + label, key, [&](SceneLight& l) { l.intensity = intensity; });
+
+  double atten[3] = {light.kc, light.kl, light.kq};
+  const double lo = 0, hi = 100;
+  ImGui::SetNextItemWidth(200);
+  changed = ImGui::DragScalarN("attenuation", ImGuiDataType_Double, atten, 3, 0.01f, &lo, &hi, "%.3f");
+  key = gestureKey(ui, id + " attenuation");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("1 / (kc + kl d + kq d^2), d in bounding radii");
+  if (changed)
+    editLight(state, index, "Attenuation of " + label, key, [&](SceneLight& l) {
+      l.kc = atten[0];
+      l.kl = atten[1];
+      l.kq = atten[2];
+    });
+
+  if (light.type == AuxiliaryLight::Type::Spot) {
+    double cutoff = light.cutoffDegrees;
+    changed = dragDouble("cutoff", &cutoff, 0.2f, 0.0, 179.0, "%.1f deg");
+    key = gestureKey(ui, id + " cutoff");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("spot half-angle; 0 = just cover the region");
+    if (changed) editLight(state, index, "Cutoff of " + label, key, [&](SceneLight& l) { l.cutoffDegrees = cutoff; });
+  }
+  const double speed = 0.005 * boundingRadius(state);
+  if (light.type != AuxiliaryLight::Type::Directional) {
+    double p[3] = {light.position.x, light.position.y, light.position.z};
+    ImGui::SetNextItemWidth(220);
+    changed = ImGui::DragScalarN("position", ImGuiDataType_Double, p, 3, float(speed), nullptr, nullptr, "%.4g");
+    key = gestureKey(ui, id + " position");
+    if (changed) editLight(state, index, "Move " + label, key, [&](SceneLight& l) { l.position = {p[0], p[1], p[2]}; });
+  } else {
+    double d[3] = {light.direction.x, light.direction.y, light.direction.z};
+    ImGui::SetNextItemWidth(220);
+    changed = ImGui::DragScalarN("direction", ImGuiDataType_Double, d, 3, 0.005f, nullptr, nullptr, "%.3f");
+    key = gestureKey(ui, id + " direction");
+    if (changed && (d[0] != 0 || d[1] != 0 || d[2] != 0))
+      editLight(state, index, "Aim " + label, key, [&](SceneLight& l) { l.direction = {d[0], d[1], d[2]}; });
+  }
+  if (const auto* v = std::get_if<VertexRegion>(&light.region))
+    ImGui::TextDisabled("region: %zu vertices", v->size());
+  else
+    ImGui::TextDisabled("region: sphere of radius %.4g", std::get<SphereRegion>(light.region).radius);
+  if (ImGui::Button("delete (Del)")) guard(state, [&] { deleteLight(state, index); });
+}
+
+void addLightWidgets(AppState& state) {
+  int type = int(state.newLightType);
+  ImGui::SetNextItemWidth(110);
+  ImGui::Combo("new light type", &type, kTypes, 3);
+  state.newLightType = AuxiliaryLight::Type(type);
+  int goal = int(state.newLightGoal);
+  ImGui::RadioButton("add detail", &goal, int(LightGoal::AddDetail));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("maximise the region's contrast: more lines");
+  ImGui::SameLine();
+  ImGui::RadioButton("remove lines", &goal, int(LightGoal::RemoveLines));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("minimise the region's contrast: fewer lines");
+  state.newLightGoal = LightGoal(goal);
+
+  if (state.lightTool.running()) {
+    ImGui::ProgressBar(float(state.lightTool.progress()), ImVec2(160, 0), "optimising ...");
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) state.lightTool.cancel();
+    return;
+  }
+  ImGui::BeginDisabled(state.selection.empty());
+  const std::string label = "Add light for selection (" + std::to_string(state.selection.size()) + " vertices)";
+  if (ImGui::Button(label.c_str())) guard(state, [&] { addLightForSelection(state); });
+  ImGui::EndDisabled();
+  if (state.selection.empty()) ImGui::TextDisabled("paint a region (B), or click the model with the light tool (L)");
+}
+
+}  // namespace
+
+void drawLightsSection(Ui& ui, AppState& state) {
+  const auto& lights = state.history.current().lights.auxiliary;
+  if (lights.empty()) ImGui::TextDisabled("no auxiliary lights");
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    ImGui::PushID(int(i));
+    const Vec3 c = lightColor(int(i));
+    ImGui::ColorButton("##swatch", ImVec4(float(c.x), float(c.y), float(c.z), 1),
+                       ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker, ImVec2(12, 12));
+    ImGui::SameLine();
+    const std::string label = (lights[i].name.empty() ? "light " + std::to_string(i + 1) : lights[i].name) + " (" +
+                              toString(lights[i].type) + (lights[i].enabled ? "" : ", off") + ")";
+    if (ImGui::Selectable(label.c_str(), state.selectedLight == int(i))) {
+      state.selectedLight = state.selectedLight == int(i) ? -1 : int(i);
+      ++state.regionRevision;
+    }
+    ImGui::PopID();
+  }
+  if (state.selectedLight >= 0 && state.selectedLight < int(lights.size())) {
+    ImGui::PushID("details");
+    ImGui::Indent();
+    lightDetails(ui, state, state.selectedLight);
+    ImGui::Unindent();
+    ImGui::PopID();
+  }
+  ImGui::Separator();
+  addLightWidgets(state);
+}
+
+}  // namespace photic::gui

@@ -1,0 +1,103 @@
+// Shading, main light, geometry and export settings of the scene.
+#include <imgui.h>
+
+#include "ui.h"
+
+namespace photic::gui {
+
+void drawSceneSection(Ui& ui, AppState& state) {
+  const Scene& scene = state.history.current();
+
+  // Shading: exported as the drawing's underlay, shown in the view with OpenGL.
+  const char* styles[] = {"none", "lambert", "toon", "gooch", "hemisphere", "flat"};
+  int current = scene.shading.enabled ? 1 + int(scene.shading.style) : 0;
+  ImGui::SetNextItemWidth(140);
+  if (ImGui::Combo("shading", &current, styles, IM_ARRAYSIZE(styles)))
+    guard(state, [&] { setShading(state, styles[current]); });
+  if (scene.shading.enabled && scene.shading.style == ShadingStyle::Toon) {
+    int bands = scene.shading.toonBands;
+    ImGui::SetNextItemWidth(140);
+    const bool changed = ImGui::SliderInt("toon bands", &bands, 1, 16);
+    const std::string key = gestureKey(ui, "toon bands");
+    if (changed)
+      guard(state, [&] {
+        Scene next = state.history.current();
+        next.shading.toonBands = bands;
+        commit(state, "Toon bands", next, key);
+      });
+  }
+  if (scene.shading.enabled &&
+      (scene.shading.style == ShadingStyle::Lambert || scene.shading.style == ShadingStyle::Toon)) {
+    float ambient = float(scene.shading.ambient);
+    ImGui::SetNextItemWidth(140);
+    const bool changed = ImGui::SliderFloat("ambient", &ambient, 0, 1, "%.2f");
+    const std::string key = gestureKey(ui, "ambient");
+    if (changed)
+      guard(state, [&] {
+        Scene next = state.history.current();
+        next.shading.ambient = ambient;
+        commit(state, "Ambient", next, key);
+      });
+  }
+
+  // The main light the PELs (and the shading) use outside every light's region.
+  int main = int(scene.lights.main);
+  const char* mains[] = {"headlight", "eye point"};
+  ImGui::SetNextItemWidth(140);
+  if (ImGui::Combo("main light", &main, mains, 2))
+    guard(state, [&] {
+      Scene next = state.history.current();
+      next.lights.main = MainLight(main);
+      commit(state, std::string("Main light ") + mains[main], next);
+    });
+  float mainIntensity = float(scene.lights.mainIntensity);
+  ImGui::SetNextItemWidth(140);
+  const bool intensityChanged = ImGui::DragFloat("main intensity", &mainIntensity, 0.01f, 0.0f, 10.0f, "%.3f");
+  const std::string intensityKey = gestureKey(ui, "main intensity");
+  if (intensityChanged)
+    guard(state, [&] {
+      Scene next = state.history.current();
+      next.lights.mainIntensity = mainIntensity;
+      commit(state, "Main light intensity", next, intensityKey);
+    });
+
+  ImGui::Separator();
+  // Normal smoothing rebuilds the geometry (seconds on large meshes): the
+  // window shows a busy frame first.
+  bool smooth = scene.geometry.smoothNormals;
+  if (ImGui::Checkbox("smooth normals", &smooth))
+    runBusy(ui, state, smooth ? "Smoothing normals ..." : "Rebuilding geometry ...", [&state, smooth] {
+      Scene next = state.history.current();
+      next.geometry.smoothNormals = smooth;
+      commit(state, smooth ? "Smooth normals" : "Unsmoothed normals", next);
+    });
+  if (scene.geometry.smoothNormals) {
+    float radius = float(scene.geometry.smoothingRadius);
+    ImGui::SetNextItemWidth(140);
+    ImGui::InputFloat("smoothing radius", &radius, 0, 0, "%.4g");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("model units; 0 = automatic (2 x mean edge length)");
+    if (ImGui::IsItemDeactivatedAfterEdit())
+      runBusy(ui, state, "Smoothing normals ...", [&state, radius] {
+        Scene next = state.history.current();
+        next.geometry.smoothingRadius = radius;
+        commit(state, "Smoothing radius", next);
+      });
+  }
+
+  ImGui::Separator();
+  const SceneOutput& out = scene.output;
+  int size[2] = {out.width, out.height};
+  ImGui::SetNextItemWidth(140);
+  ImGui::InputInt2("export size", size);
+  if (ImGui::IsItemDeactivatedAfterEdit()) guard(state, [&] { setExportSize(state, size[0], size[1]); });
+  bool white = out.background == Background::White;
+  if (ImGui::Checkbox("white background", &white))
+    guard(state, [&] {
+      Scene next = state.history.current();
+      next.output.background = white ? Background::White : Background::Transparent;
+      commit(state, white ? "White background" : "Transparent background", next);
+    });
+  if (ImGui::Button("Export ... (Ctrl+E)")) showExportDialog(ui, state);
+}
+
+}  // namespace photic::gui

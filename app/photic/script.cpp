@@ -1,0 +1,360 @@
+#include "script.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "gizmos.h"
+#include "persistence.h"
+#include "photic/core/error.h"
+
+namespace photic::gui {
+
+namespace {
+
+constexpr int kDragSteps = 8;  // motion events (one per frame) of a scripted drag
+
+std::vector<std::string> splitWords(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> words;
+  std::string w;
+  while (in >> w) words.push_back(w);
+  return words;
+}
+
+// Everything after the command word, for paths that may hold spaces.
+std::string rest(const std::vector<std::string>& words) {
+  std::string out;
+  for (std::size_t i = 1; i < words.size(); ++i) out += (i > 1 ? " " : "") + words[i];
+  return out;
+}
+
+}  // namespace
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+ScriptRunner::ScriptRunner(const std::string& path) : path_(path) {
+  std::ifstream in(path);
+  if (!in) throw ScriptError(path + ": cannot read the script");
+  std::string text;
+  int number = 0;
+  while (std::getline(in, text)) {
+    ++number;
+    if (const auto hash = text.find('#'); hash != std::string::npos) text.erase(hash);
+    auto words = splitWords(text);
+    if (!words.empty()) lines_.push_back({number, std::move(words)});
+  }
+}
+
+void ScriptRunner::fail(const std::string& message) const {
+  std::string one = message;
+  std::replace(one.begin(), one.end(), '\n', ' ');
+  throw ScriptError(path_ + ":" + std::to_string(lineNumber_) + ": " + one);
+}
+
+Vec2 ScriptRunner::pixel(const AppState& state, const std::string& x, const std::string& y) const {
+  auto coordinate = [&](const std::string& s, int extent) {
+    const bool percent = !s.empty() && s.back() == '%';
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(percent ? s.substr(0, s.size() - 1) : s, &used);
+    } catch (...) {
+      fail("'" + s + "' is not a coordinate (pixels, or a percentage like 50%)");
+    }
+    return percent ? v / 100 * extent : v;
+  };
+  return {coordinate(x, state.viewport.width), coordinate(y, state.viewport.height)};
+}
+
+void ScriptRunner::waitForLight(bool quietly) {
+  waiting_ = true;
+  waitQuietly_ = quietly;
+}
+
+void ScriptRunner::step(Ui& ui, AppState& state) {
+  errorsBefore_ = state.errorCount;
+  if (waiting_) {
+    pollLightTool(state);
+    if (state.lightRunsFinished > lightRunsBefore_) {
+      waiting_ = false;
+      if (!state.lastLightError.empty() && !waitQuietly_) fail("add light: " + state.lastLightError);
+    } else if (!state.lightTool.pending()) {
+      fail("add light: the optimisation stopped before it finished");
+    }
+  } else if (!actions_.empty()) {
+    auto action = std::move(actions_.front());
+    actions_.pop_front();
+    try {
+      action();
+    } catch (const ScriptError&) {
+      throw;
+    } catch (const std::exception& e) {
+      fail(e.what());
+    }
+  } else if (next_ < lines_.size()) {
+    const Line& line = lines_[next_++];
+    lineNumber_ = line.number;
+    try {
+      run(ui, state, line);
+    } catch (const ScriptError&) {
+      throw;
+    } catch (const std::exception& e) {
+      fail(e.what());
+    }
+  }
+  // What the window would show as an error banner fails the script.
+  if (state.errorCount > errorsBefore_) {
+    std::string last = "error";
+    for (auto it = state.banners.rbegin(); it != state.banners.rend(); ++it)
+      if (it->error) {
+        last = it->text;
+        break;
+      }
+    fail(last);
+  }
+}
+
+void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
+  const auto& w = line.words;
+  const std::string& c = w[0];
+  auto need = [&](std::size_t n, const char* usage) {
+    if (w.size() != n + 1) fail(std::string("usage: ") + usage);
+  };
+  auto number = [&](const std::string& text) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(text, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (used != text.size() || !std::isfinite(v)) fail("'" + text + "' is not a number");
+    return v;
+  };
+  auto integer = [&](const std::string& text) {
+    const double v = number(text);
+    if (v != std::floor(v)) fail("'" + text + "' is not a whole number");
+    return static_cast<int>(v);
+  };
+  auto onOff = [&](const std::string& text) {
+    if (text == "on" || text == "yes") return true;
+    if (text == "off" || text == "no") return false;
+    fail("expected on or off (got '" + text + "')");
+  };
+  auto lightIndex = [&](const std::string& text) {
+    const int n = integer(text);
+    const int count = static_cast<int>(s.history.current().lights.auxiliary.size());
+    if (n < 1 || n > count) fail("no light " + text + " (lights are numbered 1.." + std::to_string(count) + ")");
+    return n - 1;
+  };
+  // A drag: press, kDragSteps motion events, release, one per frame.
+  auto drag = [&](Button button, Vec2 from, Vec2 to) {
+    actions_.push_back([&ui, &s, button, from] { pointerPress(ui, s, button, from, false); });
+    for (int i = 1; i <= kDragSteps; ++i) {
+      const Vec2 p = from + (to - from) * (double(i) / kDragSteps);
+      actions_.push_back([&ui, &s, p] { pointerMove(ui, s, p); });
+    }
+    actions_.push_back([&ui, &s, button, to] { pointerRelease(ui, s, button, to); });
+  };
+
+  if (c == "expect-error") {
+    // The inner command must fail (an exception or an error banner); the
+    // script goes on, and the scene must be as it was (checked by later lines).
+    if (w.size() < 2) fail("usage: expect-error COMMAND ...");
+    const Line inner{line.number, std::vector<std::string>(w.begin() + 1, w.end())};
+    const std::uint64_t errors = s.errorCount;
+    bool failed = false;
+    try {
+      run(ui, s, inner);
+    } catch (const std::exception&) {
+      failed = true;
+    }
+    if (!failed && s.errorCount == errors) fail("expected '" + rest(w) + "' to fail, it succeeded");
+    s.banners.clear();
+    errorsBefore_ = s.errorCount;
+  } else if (c == "open" || c == "load") {
+    if (w.size() < 2) fail(c == "open" ? "usage: open MESH|SCENE" : "usage: load SCENE.json");
+    requestOpen(ui, s, rest(w));
+  } else if (c == "lines") {
+    need(2, "lines TYPE on|off");
+    setLineEnabled(s, lineTypeFromString(w[1]), onOff(w[2]));
+  } else if (c == "threshold") {
+    need(2, "threshold TYPE VALUE|pNN");
+    setThreshold(s, lineTypeFromString(w[1]), w[2]);
+  } else if (c == "trim") {
+    need(2, "trim TYPE VALUE");
+    setTrim(s, lineTypeFromString(w[1]), number(w[2]));
+  } else if (c == "shading") {
+    need(1, "shading none|lambert|toon|gooch|hemisphere|flat");
+    setShading(s, w[1]);
+  } else if (c == "hidden") {
+    need(1, "hidden on|off");
+    setHiddenLines(s, onOff(w[1]));
+  } else if (c == "export-size") {
+    need(1, "export-size WxH");
+    const auto x = w[1].find('x');
+    if (x == std::string::npos) fail("usage: export-size WxH");
+    setExportSize(s, integer(w[1].substr(0, x)), integer(w[1].substr(x + 1)));
+  } else if (c == "view") {
+    need(2, "view AZIMUTH ELEVATION");
+    setOrbitView(s, number(w[1]), number(w[2]));
+  } else if (c == "reset-view") {
+    resetView(s);
+  } else if (c == "projection") {
+    need(1, "projection perspective|orthographic");
+    if (w[1] != "perspective" && w[1] != "orthographic") fail("usage: projection perspective|orthographic");
+    setProjection(s, w[1] == "perspective" ? Camera::Projection::Perspective : Camera::Projection::Orthographic);
+  } else if (c == "zoom") {
+    need(1, "zoom TICKS");
+    pointerWheel(ui, s, number(w[1]));
+  } else if (c == "orbit-drag" || c == "pan-drag" || c == "drag") {
+    need(4, "orbit-drag|pan-drag|drag X0 Y0 X1 Y1");
+    const Button b = c == "orbit-drag" ? Button::Right : c == "pan-drag" ? Button::Middle : Button::Left;
+    drag(b, pixel(s, w[1], w[2]), pixel(s, w[3], w[4]));
+  } else if (c == "click") {
+    need(2, "click X Y");
+    const Vec2 p = pixel(s, w[1], w[2]);
+    lightRunsBefore_ = s.lightRunsFinished;
+    const bool onMarker = s.showGizmos && markerAt(s, lightMarkers(s), p, kMarkerPickPixels) >= 0;
+    pointerPress(ui, s, Button::Left, p, false);
+    pointerRelease(ui, s, Button::Left, p);
+    // With the light tool, a click off the markers must start an optimisation.
+    if (s.tool == Tool::Light && !onMarker) {
+      if (!s.lightTool.pending()) fail("light tool: no surface under " + w[1] + " " + w[2]);
+      waitForLight(false);
+    }
+  } else if (c == "tool") {
+    need(1, "tool orbit|brush|erase|light");
+    const Tool tools[] = {Tool::Orbit, Tool::Brush, Tool::Erase, Tool::Light};
+    bool found = false;
+    for (Tool t : tools)
+      if (w[1] == toolName(t)) s.tool = t, found = true;
+    if (!found) fail("unknown tool '" + w[1] + "' (expected orbit, brush, erase or light)");
+  } else if (c == "brush-radius") {
+    need(1, "brush-radius PIXELS");
+    s.brushRadiusPixels = number(w[1]);
+  } else if (c == "light-radius") {
+    need(1, "light-radius MODEL_UNITS");
+    s.lightRadiusModel = number(w[1]);
+  } else if (c == "paint" || c == "erase") {
+    need(2, "paint|erase X Y");
+    brushAt(s, pixel(s, w[1], w[2]), c == "erase");
+  } else if (c == "grow" || c == "shrink") {
+    need(1, "grow|shrink RINGS");
+    growSelection(s, c == "grow" ? integer(w[1]) : -integer(w[1]));
+  } else if (c == "clear-selection") {
+    clearSelection(s);
+  } else if (c == "add-light") {
+    need(2, "add-light spot|point|directional add-detail|remove-lines");
+    s.newLightType = auxiliaryLightTypeFromString(w[1]);
+    s.newLightGoal = lightGoalFromString(w[2]);
+    lightRunsBefore_ = s.lightRunsFinished;
+    addLightForSelection(s);
+    waitForLight(false);
+  } else if (c == "start-light") {
+    // As add-light, without waiting: the frames go on while it runs.
+    need(2, "start-light spot|point|directional add-detail|remove-lines");
+    s.newLightType = auxiliaryLightTypeFromString(w[1]);
+    s.newLightGoal = lightGoalFromString(w[2]);
+    lightRunsBefore_ = s.lightRunsFinished;
+    addLightForSelection(s);
+  } else if (c == "cancel-light") {
+    s.lightTool.cancel();
+  } else if (c == "wait-light") {
+    // Waits for a started optimisation; a cancelled one is not an error here.
+    if (s.lightTool.pending()) waitForLight(true);
+  } else if (c == "select-light") {
+    need(1, "select-light N");
+    s.selectedLight = lightIndex(w[1]);
+    ++s.regionRevision;
+  } else if (c == "delete-light") {
+    need(1, "delete-light N");
+    deleteLight(s, lightIndex(w[1]));
+  } else if (c == "drag-light") {
+    need(3, "drag-light N X Y");
+    const int index = lightIndex(w[1]);
+    const Camera camera = workingCamera(s);
+    const Projector projector(camera, s.viewport.width, s.viewport.height);
+    std::optional<Vec2> from;
+    for (const auto& m : lightMarkers(s))
+      if (m.index == index) from = projector.toPixel(m.position);
+    if (!from) fail("light " + w[1] + " has no marker to drag");
+    drag(Button::Left, *from, pixel(s, w[2], w[3]));
+  } else if (c == "undo") {
+    undo(s);
+  } else if (c == "redo") {
+    redo(s);
+  } else if (c == "save") {
+    if (w.size() < 2) fail("usage: save SCENE.json");
+    saveDocument(s, rest(w));
+  } else if (c == "export") {
+    if (w.size() < 2) fail("usage: export PATH.png|PATH.svg");
+    exportDrawing(s, rest(w));
+  } else if (c == "autosave") {
+    if (!autosave(s, 0, true)) fail("autosave: the scene has no unsaved changes");
+  } else if (c == "expect-lights") {
+    need(1, "expect-lights N");
+    const auto n = s.history.current().lights.auxiliary.size();
+    if (int(n) != integer(w[1])) fail("expected " + w[1] + " lights, the scene has " + std::to_string(n));
+  } else if (c == "expect-dirty") {
+    need(1, "expect-dirty yes|no");
+    if (dirty(s) != onOff(w[1])) fail(std::string("expected the scene to be ") + (dirty(s) ? "saved" : "unsaved"));
+  } else if (c == "expect-selection") {
+    need(1, "expect-selection none|some|N");
+    const auto n = s.selection.size();
+    const bool ok = w[1] == "none" ? n == 0 : w[1] == "some" ? n > 0 : int(n) == integer(w[1]);
+    if (!ok) fail("expected selection " + w[1] + ", it holds " + std::to_string(n) + " vertices");
+  } else if (c == "expect-recovery") {
+    need(1, "expect-recovery yes|no");
+    if (hasRecovery() != onOff(w[1])) fail(std::string("expected ") + (hasRecovery() ? "no " : "a ") + "recovery file at " + recoveryPath());
+  } else if (c == "show") {
+    // Opens a window of the UI, for screenshots of it.
+    need(1, "show help|open|save|export|unsaved|recovery");
+    if (w[1] == "help") ui.showHelp = true;
+    else if (w[1] == "open") showOpenDialog(ui, s);
+    else if (w[1] == "save") saveOrAsk(ui, s, true);
+    else if (w[1] == "export") showExportDialog(ui, s);
+    else if (w[1] == "unsaved") ui.askUnsaved = true;
+    else if (w[1] == "recovery") ui.askRecovery = true;
+    else fail("usage: show help|open|save|export|unsaved|recovery");
+  } else if (c == "frames") {
+    need(1, "frames N");
+    for (int i = integer(w[1]); i > 0; --i) actions_.push_back([] {});
+  } else if (c == "screenshot") {
+    if (w.size() < 2) fail("usage: screenshot PATH.png");
+    const std::string path = rest(w);
+    // Two frames first, so every window has settled its layout.
+    actions_.push_back([] {});
+    actions_.push_back([this, path] { screenshot = path; });
+  } else if (c == "spin") {
+    need(2, "spin FRAMES DEGREES_PER_FRAME");
+    const int frames = integer(w[1]);
+    const double step = number(w[2]);
+    // Turns the orbit about +Y, one step per frame, and measures those frames.
+    for (int i = 1; i <= frames; ++i)
+      actions_.push_back([this, &s, step] {
+        double az = 0, el = 0;
+        if (const auto* o = std::get_if<OrbitView>(&s.view.view)) {
+          az = o->azimuthDegrees;
+          el = o->elevationDegrees;
+        } else {
+          const Vec3 e = normalized(workingCamera(s).eye);
+          az = std::atan2(e.x, e.z) * 180 / 3.14159265358979323846;
+          el = std::asin(std::clamp(e.y, -1.0, 1.0)) * 180 / 3.14159265358979323846;
+        }
+        setOrbitView(s, az + step, el);
+        stats.measuring = true;
+      });
+  } else {
+    fail("unknown command '" + c + "' (see docs/gui.md)");
+  }
+}
+
+}  // namespace photic::gui

@@ -1,0 +1,95 @@
+// The interactive layer over AppState: what only the window needs (dialogs,
+// prompts, pointer gestures, text being typed). Panels and input handlers
+// call the AppState commands; the script runner calls the same handlers with
+// synthetic events.
+#pragma once
+#include <array>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "app_state.h"
+#include "camera_control.h"
+#include "file_dialog.h"
+#include "viewport.h"
+
+namespace photic::gui {
+
+struct Ui {
+  bool scripted = false;  // --script: no prompts, no autosave, no recovery offer
+  FileDialog dialog;
+
+  // An action waiting for the unsaved-changes prompt (open another file, quit).
+  struct Pending {
+    enum class Kind { None, Open, Quit } kind = Kind::None;
+    std::string path;
+  } pending;
+  bool askUnsaved = false;   // opens the prompt on the next frame
+  bool askRecovery = false;  // the recovery offer at start
+  bool showHelp = false;
+  bool quit = false;
+
+  // Work that blocks the thread (loading, normal smoothing): one frame that
+  // says so is drawn first, then it runs.
+  struct Busy {
+    std::string label;
+    std::function<void()> run;
+    int framesShown = 0;
+  };
+  std::optional<Busy> busy;
+
+  // Pointer gestures in the viewport.
+  CameraDrag camera;
+  int draggedLight = -1;
+  bool painting = false, lightClick = false;
+  Vec2 pressPixel;
+  int gesture = 0;  // numbers gestures, for one undo step per drag (merge keys)
+
+  // Text fields while they are being typed in (committed on Enter / leaving).
+  std::array<std::string, kLineTypeCount> thresholdText, levelsText;
+  int editingThreshold = -1, editingLevels = -1;
+
+  ViewRect view;        // the 3D view's rectangle in the window
+  Vec2 hoverPixel{-1, -1};
+  double fps = 0;          // smoothed, of the frames drawn (an idle window draws few)
+  double lastFrameMs = 0;  // the last frame's work, without the wait for events
+};
+
+// Runs `f`, turning an exception into an error banner; returns whether it succeeded.
+bool guard(AppState& state, const std::function<void()>& f);
+// Runs `f` after a frame that shows `label` (immediately when scripted).
+void runBusy(Ui& ui, AppState& state, const std::string& label, std::function<void()> f);
+// The merge key of the widget just drawn: a new key each time it is activated,
+// so one slider drag (or one text edit) is one undo step.
+std::string gestureKey(Ui& ui, const std::string& what);
+
+// Document actions with the unsaved-changes prompt in front of them.
+void requestOpen(Ui& ui, AppState& state, const std::string& path);
+void requestQuit(Ui& ui, AppState& state);
+void showOpenDialog(Ui& ui, AppState& state);
+// Saves to the document's path, or asks for one; `then` runs after a save.
+void saveOrAsk(Ui& ui, AppState& state, bool saveAs, std::function<void()> then = {});
+void showExportDialog(Ui& ui, AppState& state);
+
+// Pointer events in viewport pixels (the script sends the same).
+enum class Button { Left, Right, Middle };
+void pointerPress(Ui& ui, AppState& state, Button button, Vec2 pixel, bool shift);
+void pointerMove(Ui& ui, AppState& state, Vec2 pixel);
+void pointerRelease(Ui& ui, AppState& state, Button button, Vec2 pixel);
+void pointerWheel(Ui& ui, AppState& state, double ticks);
+// Reads Dear ImGui's input for the viewport and the keyboard shortcuts.
+void handleViewportInput(Ui& ui, AppState& state);
+void handleShortcuts(Ui& ui, AppState& state);
+
+// Panels (panels.cpp, panels_lights.cpp) and the window frame (window_ui.cpp).
+void drawSidePanel(Ui& ui, AppState& state, double x, double y, double width, double height);
+void drawToolsSection(Ui& ui, AppState& state);
+void drawLinesSection(Ui& ui, AppState& state);
+void drawSceneSection(Ui& ui, AppState& state);
+void drawLightsSection(Ui& ui, AppState& state);
+double drawMenuBar(Ui& ui, AppState& state);  // returns its height
+void drawStatusBar(Ui& ui, AppState& state, double y, double width, double height);
+void drawBanners(Ui& ui, AppState& state);
+void drawModals(Ui& ui, AppState& state);
+
+}  // namespace photic::gui

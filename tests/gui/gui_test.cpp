@@ -1,0 +1,370 @@
+// The photic GUI as a user runs it: the real program under Xvfb, driven by
+// its --script language, checked through the files it writes (scenes,
+// exports byte-compared with photic-render, screenshots) and its exit codes.
+// Skipped when xvfb-run is not installed.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+#include "photic/output/writers.h"
+#include "photic/scene/scene_io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The window size every scripted run uses: small, so Xvfb's software GL is quick.
+constexpr const char* kSize = "960x640";
+
+std::string guiBinary() {
+  if (const char* env = std::getenv("PHOTIC_GUI")) return env;
+#ifdef PHOTIC_GUI
+  return PHOTIC_GUI;
+#else
+  return (fs::read_symlink("/proc/self/exe").parent_path() / "photic").string();
+#endif
+}
+
+std::string renderBinary() {
+  if (const char* env = std::getenv("PHOTIC_RENDER")) return env;
+  return (fs::read_symlink("/proc/self/exe").parent_path() / "photic-render").string();
+}
+
+std::string source(const std::string& rel) { return (fs::path(PHOTIC_SOURCE_DIR) / rel).string(); }
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
+
+// CMake defines PHOTIC_GUI when it builds the program; without GLFW/ImGui it
+// builds neither, and there is nothing to test.
+#ifdef PHOTIC_GUI
+constexpr bool kGuiBuilt = true;
+#else
+constexpr bool kGuiBuilt = false;
+#endif
+#define REQUIRE_GUI()                                                                          \
+  if (!kGuiBuilt && !std::getenv("PHOTIC_GUI"))                                                \
+    GTEST_SKIP() << "photic was not built (needs GLFW, OpenGL and Dear ImGui)";                \
+  ASSERT_TRUE(fs::exists(guiBinary())) << guiBinary()
+
+struct Outcome {
+  int code = -1;
+  std::string out, err;
+};
+
+class Gui : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("photic-gui-" + std::string(info->name()) + "-" + std::to_string(::getpid()) +
+                                        "-" + std::to_string(std::random_device{}()));
+    fs::create_directories(dir_ / "config");
+    fs::create_directories(dir_ / "state");
+    REQUIRE_GUI();
+  }
+  void TearDown() override {
+    std::error_code ec;
+    if (!HasFailure()) fs::remove_all(dir_, ec);
+  }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  // Runs a shell command with the test's private XDG folders and shader cache.
+  Outcome shell(const std::string& command) const {
+    const std::string out = path("stdout.txt"), err = path("stderr.txt");
+    std::string env = "env HOME=" + quote(dir_.string()) + " XDG_CONFIG_HOME=" + quote(path("config")) +
+                      " XDG_STATE_HOME=" + quote(path("state")) + " MESA_SHADER_CACHE_DIR=" +
+                      quote(path("mesa-cache")) + " ";
+#if defined(__SANITIZE_ADDRESS__)
+    // Mesa unloads its driver at exit and LeakSanitizer then reports its
+    // allocations as leaks; preloading the driver keeps it mapped
+    // (STACK-NOTES.md). The order check would object to the preload.
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    env += "LD_PRELOAD=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so ASAN_OPTIONS=" +
+           quote(std::string(asan ? asan : "") + ":verify_asan_link_order=0") + " ";
+#endif
+    const std::string full = "cd " + quote(PHOTIC_SOURCE_DIR) + " && " + env + command + " >" + quote(out) + " 2>" +
+                             quote(err);
+    const int status = std::system(full.c_str());
+    Outcome o;
+    o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    o.out = readFile(out);
+    o.err = readFile(err);
+    return o;
+  }
+
+  // photic under Xvfb with a script (written to the test folder).
+  Outcome gui(const std::string& script, const std::string& extra = "",
+              const std::string& mesh = "assets/meshes/spot.obj") const {
+    const std::string file = path("script.txt");
+    std::ofstream(file) << script;
+    return shell("xvfb-run -a -s '-screen 0 1280x800x24' " + quote(guiBinary()) + " " + quote(source(mesh)) +
+                 " --size " + kSize + " --script " + quote(file) + " " + extra);
+  }
+
+  fs::path dir_;
+};
+
+#define REQUIRE_XVFB() \
+  if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed"
+
+// Counts in a rectangle of an image.
+struct Counts {
+  int notWhite = 0, dark = 0, total = 0;
+};
+Counts count(const photic::RasterImage& img, int x0, int y0, int x1, int y1) {
+  Counts c;
+  for (int y = std::max(0, y0); y < std::min(img.height, y1); ++y)
+    for (int x = std::max(0, x0); x < std::min(img.width, x1); ++x) {
+      const std::uint8_t* p = &img.rgba[(std::size_t(y) * img.width + x) * 4];
+      ++c.total;
+      if (p[0] < 250 || p[1] < 250 || p[2] < 250) ++c.notWhite;
+      if (p[0] < 90 && p[1] < 90 && p[2] < 90) ++c.dark;
+    }
+  return c;
+}
+
+TEST(GuiNoDisplay, SaysSoAndSuggestsPhoticRender) {
+  REQUIRE_GUI();
+  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + quote(guiBinary()) + " " +
+                          quote(source("assets/meshes/spot.obj")) + " >/dev/null 2>" + "/tmp/photic-gui-nodisplay-" +
+                          std::to_string(::getpid()) + ".txt";
+  const int status = std::system(cmd.c_str());
+  const std::string err = readFile("/tmp/photic-gui-nodisplay-" + std::to_string(::getpid()) + ".txt");
+  fs::remove("/tmp/photic-gui-nodisplay-" + std::to_string(::getpid()) + ".txt");
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_NE(err.find("photic: error: no display"), std::string::npos) << err;
+  EXPECT_NE(err.find("photic-render"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+}
+
+// The whole artist's path: toggle lines, paint, add an optimised light, undo
+// and redo it, save, reload, export; the exports are what photic-render makes
+// of the saved scene, byte for byte.
+TEST_F(Gui, PaintLightUndoRedoSaveReloadExport) {
+  REQUIRE_XVFB();
+  const std::string script = "lines suggestive-contours on\n"
+                             "lines ridges on\n"
+                             "lines ridges off\n"
+                             "threshold pel 0.25\n"
+                             "view 30 15\n"
+                             "frames 2\n"
+                             "tool brush\n"
+                             "brush-radius 25\n"
+                             "paint 50% 40%\n"
+                             "paint 53% 43%\n"
+                             "expect-selection some\n"
+                             "grow 1\n"
+                             "add-light spot add-detail\n"
+                             "expect-lights 1\n"
+                             "expect-selection none\n"
+                             "undo\n"
+                             "expect-lights 0\n"
+                             "save " + path("undone.json") + "\n"
+                             "redo\n"
+                             "expect-lights 1\n"
+                             "expect-dirty yes\n"
+                             "save " + path("scene.json") + "\n"
+                             "expect-dirty no\n"
+                             "export " + path("gui.svg") + "\n"
+                             "export " + path("gui.png") + "\n"
+                             "load " + path("scene.json") + "\n"
+                             "expect-lights 1\n"
+                             "expect-dirty no\n";
+  const Outcome o = gui(script, "--screenshot " + quote(path("shot.png")));
+  ASSERT_EQ(o.code, 0) << o.err << o.out;
+
+  for (const char* f : {"undone.json", "scene.json", "gui.svg", "gui.png", "shot.png"})
+    EXPECT_TRUE(fs::exists(path(f))) << f;
+  const photic::Scene undone = photic::loadScene(path("undone.json"));
+  const photic::Scene saved = photic::loadScene(path("scene.json"));
+  EXPECT_TRUE(undone.lights.auxiliary.empty());
+  ASSERT_EQ(saved.lights.auxiliary.size(), 1u);
+  const auto* region = std::get_if<photic::VertexRegion>(&saved.lights.auxiliary[0].region);
+  ASSERT_NE(region, nullptr);
+  EXPECT_GT(region->size(), 3u);
+  EXPECT_TRUE(saved.lineType(photic::LineType::SuggestiveContour).enabled);
+  EXPECT_FALSE(saved.lineType(photic::LineType::Ridge).enabled);
+  EXPECT_EQ(photic::toString(saved.lineType(photic::LineType::Pel).threshold), "0.25");
+
+  // The CLI on the saved scene writes the same bytes.
+  const Outcome cli = shell(quote(renderBinary()) + " " + quote(path("scene.json")) + " -o " + quote(path("cli.svg")) +
+                            " -o " + quote(path("cli.png")));
+  ASSERT_EQ(cli.code, 0) << cli.err;
+  EXPECT_TRUE(readFile(path("gui.svg")) == readFile(path("cli.svg"))) << "SVG exports differ";
+  EXPECT_TRUE(readFile(path("gui.png")) == readFile(path("cli.png"))) << "PNG exports differ";
+
+  // The screenshot: the window at --size, the model in the middle of the
+  // view (right of the side panel), and dark line pixels on it.
+  const photic::RasterImage shot = photic::readPng(path("shot.png"));
+  ASSERT_EQ(shot.width, 960);
+  ASSERT_EQ(shot.height, 640);
+  const Counts centre = count(shot, 600, 290, 660, 350);
+  EXPECT_GT(centre.notWhite, centre.total / 2) << "the model should cover the view's centre";
+  const Counts view = count(shot, 320, 40, 940, 600);
+  EXPECT_GT(view.dark, 200) << "the lines should show as dark pixels";
+}
+
+// What the view shows is what an export of the view's size holds: the
+// OpenGL shading (the rasteriser's formulas and Projector's mapping) under
+// cairo's picture of the same Drawing. Only antialiased edges may differ.
+TEST_F(Gui, ViewMatchesAnExportOfItsSize) {
+  REQUIRE_XVFB();
+  const std::string script = "shading lambert\n"
+                             "view 30 15\n"
+                             "save " + path("lambert.json") + "\n"
+                             "screenshot " + path("shot.png") + "\n";
+  const Outcome o = gui(script, "--stats " + quote(path("stats.json")));
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto view = nlohmann::json::parse(readFile(path("stats.json")))["view"];
+  const int x = view["x"], y = view["y"], w = view["width"], h = view["height"];
+  ASSERT_GT(w, 100);
+  ASSERT_GT(h, 100);
+  const Outcome cli = shell(quote(renderBinary()) + " " + quote(path("lambert.json")) + " --size " + std::to_string(w) +
+                            "x" + std::to_string(h) + " -o " + quote(path("export.png")));
+  ASSERT_EQ(cli.code, 0) << cli.err;
+  const photic::RasterImage shot = photic::readPng(path("shot.png"));
+  const photic::RasterImage exported = photic::readPng(path("export.png"));
+  ASSERT_EQ(exported.width, w);
+  ASSERT_EQ(exported.height, h);
+  int differing = 0, covered = 0;
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const std::uint8_t* a = &shot.rgba[(std::size_t(y + j) * shot.width + x + i) * 4];
+      const std::uint8_t* b = &exported.rgba[(std::size_t(j) * w + i) * 4];
+      int d = 0;
+      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a[k]) - int(b[k])));
+      if (d > 24) ++differing;
+      if (b[0] < 250) ++covered;
+    }
+  EXPECT_GT(covered, w * h / 10) << "the model should fill a good part of the view";
+  EXPECT_LT(differing, w * h / 50) << differing << " of " << w * h << " pixels differ";
+}
+
+// The light tool adds a light for a clicked disc in one step; dragging its
+// marker moves it as one undo step; orbiting is not undone.
+TEST_F(Gui, LightToolClickAndMarkerDrag) {
+  REQUIRE_XVFB();
+  const std::string script = "view 20 10\n"
+                             "tool light\n"
+                             "light-radius 0.15\n"
+                             "click 50% 45%\n"
+                             "expect-lights 1\n"
+                             "save " + path("added.json") + "\n"
+                             "tool orbit\n"
+                             "drag-light 1 80% 20%\n"
+                             "expect-dirty yes\n"
+                             "save " + path("moved.json") + "\n"
+                             "orbit-drag 40% 50% 55% 50%\n"
+                             "expect-dirty yes\n"
+                             "undo\n"
+                             "expect-lights 1\n"
+                             "save " + path("undone.json") + "\n";
+  const Outcome o = gui(script);
+  ASSERT_EQ(o.code, 0) << o.err << o.out;
+  const photic::Scene added = photic::loadScene(path("added.json"));
+  const photic::Scene moved = photic::loadScene(path("moved.json"));
+  const photic::Scene undone = photic::loadScene(path("undone.json"));
+  ASSERT_EQ(added.lights.auxiliary.size(), 1u);
+  ASSERT_EQ(moved.lights.auxiliary.size(), 1u);
+  ASSERT_EQ(undone.lights.auxiliary.size(), 1u);
+  EXPECT_NE(added.lights.auxiliary[0].position, moved.lights.auxiliary[0].position);
+  EXPECT_EQ(added.lights.auxiliary[0].position, undone.lights.auxiliary[0].position);
+  // The orbit drag stayed: it is a view change, outside undo.
+  EXPECT_TRUE(std::holds_alternative<photic::OrbitView>(moved.camera.view));
+  EXPECT_TRUE(std::holds_alternative<photic::LookAtView>(undone.camera.view));
+}
+
+// The optimiser runs on a worker thread: frames go on, and a cancelled run
+// adds no light and leaves the scene as it was.
+TEST_F(Gui, CancelledOptimisationAddsNothing) {
+  REQUIRE_XVFB();
+  // A large region of the 100K-face model: the solver takes long enough
+  // (about half a second) for the cancel two frames later to reach it.
+  const std::string script = "tool brush\n"
+                             "brush-radius 200\n"
+                             "paint 50% 45%\n"
+                             "grow 10\n"
+                             "start-light point remove-lines\n"
+                             "frames 1\n"
+                             "cancel-light\n"
+                             "wait-light\n"
+                             "expect-lights 0\n"
+                             "expect-dirty no\n"
+                             "expect-selection some\n";
+  const Outcome o = gui(script, "", "assets/meshes/nefertiti.obj");
+  ASSERT_EQ(o.code, 0) << o.err;
+}
+
+// A bad value or a bad file is an in-app error; the scene stays as it was.
+TEST_F(Gui, ErrorsKeepTheScene) {
+  REQUIRE_XVFB();
+  const std::string script = "threshold pel 0.4\n"
+                             "expect-error threshold pel p200\n"
+                             "expect-error threshold pel zero\n"
+                             "expect-error open " + path("missing.obj") + "\n"
+                             "expect-error shading velvet\n"
+                             "expect-error delete-light 1\n"
+                             "save " + path("after.json") + "\n";
+  const Outcome ok = gui(script);
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  const photic::Scene after = photic::loadScene(path("after.json"));
+  EXPECT_EQ(photic::toString(after.lineType(photic::LineType::Pel).threshold), "0.4");
+  EXPECT_EQ(fs::path(after.mesh.path).filename(), "spot.obj");
+
+  // Outside expect-error, a failing command ends the run, naming its line.
+  const Outcome failed = gui("lines pel on\nundo\n");
+  EXPECT_EQ(failed.code, 1);
+  EXPECT_NE(failed.err.find("script.txt:2: nothing to undo"), std::string::npos) << failed.err;
+}
+
+TEST_F(Gui, UnknownCommandNamesTheLine) {
+  REQUIRE_XVFB();
+  const Outcome o = gui("# a comment\nlines pel on\nwiggle 3\n");
+  EXPECT_EQ(o.code, 1);
+  EXPECT_NE(o.err.find("photic: error: "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("script.txt:3: unknown command 'wiggle'"), std::string::npos) << o.err;
+}
+
+// Autosave writes the recovery file, saving removes it; opened and saved
+// files go to the recent list; spin measures frames into --stats.
+TEST_F(Gui, RecoveryRecentAndStats) {
+  REQUIRE_XVFB();
+  const std::string script = "expect-recovery no\n"
+                             "lines ridges on\n"
+                             "autosave\n"
+                             "expect-recovery yes\n"
+                             "spin 5 1\n"
+                             "save " + path("saved.json") + "\n"
+                             "expect-recovery no\n";
+  const Outcome o = gui(script, "--stats " + quote(path("stats.json")));
+  ASSERT_EQ(o.code, 0) << o.err;
+  const std::string recent = readFile(path("config") + "/photic/recent.txt");
+  EXPECT_NE(recent.find("spot.obj"), std::string::npos) << recent;
+  EXPECT_NE(recent.find("saved.json"), std::string::npos) << recent;
+  EXPECT_LT(recent.find("saved.json"), recent.find("spot.obj")) << "most recent first";
+  EXPECT_FALSE(fs::exists(path("state") + "/photic/recovery.json"));
+  const std::string stats = readFile(path("stats.json"));
+  EXPECT_NE(stats.find("\"frames\": 5"), std::string::npos) << stats;
+  EXPECT_NE(o.out.find("measured frames"), std::string::npos) << o.out;
+}
+
+}  // namespace

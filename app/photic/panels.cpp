@@ -123,6 +123,15 @@ void lineTypeRow(Ui& ui, AppState& state, LineType type) {
       if (text != toString(settings.threshold)) guard(state, [&] { setThreshold(state, type, text); });
     }
 
+    bool fade = settings.fadeByStrength;
+    if (ImGui::Checkbox("fade by strength", &fade))
+      guard(state, [&] {
+        Scene next = state.history.current();
+        next.lineType(type).fadeByStrength = fade;
+        commit(state, std::string(fade ? "Fade " : "Unfade ") + toString(type), next);
+      });
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("weak lines (just over the threshold) faint, strong ones solid");
+
     if (hasTrim(type)) {
       float trim = float(settings.trim);
       ImGui::SetNextItemWidth(120);

@@ -68,10 +68,13 @@ void validateDrawing(const Drawing& drawing) {
       throw ParameterError(where + "stroke width must be a finite number >= 0");
     if (!(layer.style.opacity >= 0 && layer.style.opacity <= 1))
       throw ParameterError(where + "opacity must be in [0, 1]");
-    for (std::size_t i = 0; i < layer.polylines.size(); ++i)
+    for (std::size_t i = 0; i < layer.polylines.size(); ++i) {
+      if (!(layer.polylines[i].opacity >= 0 && layer.polylines[i].opacity <= 1))
+        throw ParameterError(where + "polyline " + std::to_string(i) + " opacity must be in [0, 1]");
       for (const Vec2& p : layer.polylines[i].points)
         if (!finite(p))
           throw ParameterError(where + "polyline " + std::to_string(i) + " has a non-finite point");
+    }
   }
 }
 

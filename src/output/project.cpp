@@ -1,6 +1,8 @@
 #include <cmath>
+#include <string>
 #include <vector>
 
+#include "photic/core/error.h"
 #include "photic/output/Drawing.h"
 
 namespace photic {
@@ -81,11 +83,20 @@ std::vector<Polyline2D> projectClipped(const Polyline& line, const Projector& pr
 }  // namespace
 
 std::vector<Polyline2D> projectPolylines(const std::vector<Polyline>& lines, const Projector& projector) {
+  return projectPolylines(lines, projector, std::vector<double>(lines.size(), 1.0));
+}
+
+std::vector<Polyline2D> projectPolylines(const std::vector<Polyline>& lines, const Projector& projector,
+                                         const std::vector<double>& opacity) {
+  if (opacity.size() != lines.size())
+    throw ParameterError("projectPolylines: " + std::to_string(opacity.size()) + " opacities for " +
+                         std::to_string(lines.size()) + " lines");
   const bool perspective = projectsPerspective(projector);
   std::vector<Polyline2D> result;
   result.reserve(lines.size());
   std::vector<double> depth;
-  for (const Polyline& line : lines) {
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const Polyline& line = lines[i];
     if (line.vertices.empty()) continue;
     bool cut = false;
     if (perspective) {
@@ -96,7 +107,10 @@ std::vector<Polyline2D> projectPolylines(const std::vector<Polyline>& lines, con
       }
     }
     auto pieces = cut ? projectClipped(line, projector, depth) : projectAll(line, projector);
-    for (auto& p : pieces) result.push_back(std::move(p));
+    for (auto& p : pieces) {
+      p.opacity = opacity[i];
+      result.push_back(std::move(p));
+    }
   }
   return result;
 }

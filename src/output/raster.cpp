@@ -114,6 +114,8 @@ void drawLayer(cairo_t* cr, const DrawingLayer& layer) {
   // two lines of a translucent layer cross, the overlap is darker in both.
   for (const Polyline2D& line : layer.polylines) {
     if (line.points.size() < 2) continue;
+    if (line.opacity != 1.0) cairo_set_source_rgba(cr, c.r, c.g, c.b, style.opacity * line.opacity);
+    else cairo_set_source_rgba(cr, c.r, c.g, c.b, style.opacity);
     const bool safe = std::all_of(line.points.begin(), line.points.end(), insideBound);
     if (safe) {
       if (style.dashed) cairo_set_dash(cr, dashes, 2, 0);

@@ -125,7 +125,10 @@ void appendLayer(std::string& out, const DrawingLayer& layer, std::set<std::stri
   for (const Polyline2D& line : layer.polylines) {
     // A single point has no direction to stroke; both writers leave it out.
     if (line.points.size() < 2) continue;
-    out += line.closed ? "    <polygon points=\"" : "    <polyline points=\"";
+    out += line.closed ? "    <polygon " : "    <polyline ";
+    // stroke-opacity on an element replaces the group's, so it carries the product.
+    if (line.opacity != 1.0) out += "stroke-opacity=\"" + number(style.opacity * line.opacity) + "\" ";
+    out += "points=\"";
     bool first = true;
     for (const Vec2& p : line.points) {
       if (!first) out += ' ';

@@ -2,6 +2,7 @@
 
 #include "photic/render/shading.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -107,6 +108,11 @@ struct RenderSession::State {
   // Time spent by prepare() since the last render, reported by that render.
   double loadMs = 0, geometryMs = 0;
 };
+
+double strengthOpacity(double strength, double reference) {
+  if (!(reference > 0) || !std::isfinite(strength)) return 1.0;
+  return std::clamp(0.25 + 0.75 * (strength - reference) / (3 * reference), 0.25, 1.0);
+}
 
 RenderSession::RenderSession() : state_(std::make_unique<State>()) {}
 RenderSession::~RenderSession() = default;
@@ -299,8 +305,31 @@ RenderResult RenderSession::render(const Scene& scene) {
     for (Stage& st : stages) {
       const LineTypeSettings& settings = scene.lineType(st.stats.type);
       const std::string name = toString(st.stats.type);
-      DrawingLayer v{name, settings.visible, projectPolylines(st.split.visible, projector)};
-      DrawingLayer h{name + " hidden", settings.hidden, projectPolylines(st.split.hidden, projector)};
+      DrawingLayer v{name, settings.visible, {}};
+      DrawingLayer h{name + " hidden", settings.hidden, {}};
+      if (settings.fadeByStrength) {
+        // One reference for the visible and hidden pieces of this type.
+        double reference = st.lines.threshold;
+        if (!(reference > 0)) {
+          std::vector<double> s;
+          for (const Polyline& l : st.lines.lines) s.push_back(l.strength);
+          if (!s.empty()) {
+            std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
+            reference = s[s.size() / 2];
+          }
+        }
+        auto fade = [&](const std::vector<Polyline>& pieces) {
+          std::vector<double> o;
+          o.reserve(pieces.size());
+          for (const Polyline& p : pieces) o.push_back(strengthOpacity(p.strength, reference));
+          return o;
+        };
+        v.polylines = projectPolylines(st.split.visible, projector, fade(st.split.visible));
+        h.polylines = projectPolylines(st.split.hidden, projector, fade(st.split.hidden));
+      } else {
+        v.polylines = projectPolylines(st.split.visible, projector);
+        h.polylines = projectPolylines(st.split.hidden, projector);
+      }
       LineTypeStats& stats = st.stats;
       stats.visiblePieces = st.split.visible.size();
       stats.hiddenPieces = st.split.hidden.size();

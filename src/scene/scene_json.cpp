@@ -155,6 +155,7 @@ void readLineType(Reader& parent, LineType type, LineTypeSettings& l) {
   // Only the types that have a trim or levels accept those keys.
   if (hasTrim(type)) r.number("trim", l.trim);
   if (type == LineType::Isophote) r.numbers("levels", l.levels);
+  r.boolean("fade_by_strength", l.fadeByStrength);
   if (const json* t = r.find("threshold")) {
     const std::string name = r.field("threshold");
     if (t->is_number()) {
@@ -437,6 +438,7 @@ std::string toJson(const Scene& s, const std::string& baseDir) {
              {"hidden", style(l.hidden)}};
     if (hasTrim(t)) entry["trim"] = l.trim;
     if (t == LineType::Isophote) entry["levels"] = l.levels;
+    entry["fade_by_strength"] = l.fadeByStrength;
   }
   j["lines"] = lines;
   j["output"] = {{"width", s.output.width},

@@ -291,3 +291,20 @@ TEST(Png, ReadExpandsGreyAndRgb) {
   EXPECT_EQ(readPng((dir.path / "rgb.png").string()).rgba,
             (std::vector<std::uint8_t>{10, 20, 30, 255, 40, 50, 60, 255}));
 }
+
+// A polyline's own opacity (fading by strength) multiplies the layer's, in
+// the PNG and in the SVG alike.
+TEST(Raster, PolylineOpacityMultipliesTheLayerOpacity) {
+  LineStyle half = width(6);
+  half.opacity = 0.5;
+  Drawing d = oneLine(64, {{8, 20}, {56, 20}}, half);
+  d.layers[0].polylines.push_back({{{8, 44}, {56, 44}}, false, 0.5});
+  const RasterImage img = rasterize(d, Background::White);
+  EXPECT_NEAR(at(img, 32, 20).r, 128, 2);  // 255 · (1 − 0.5)
+  EXPECT_NEAR(at(img, 32, 44).r, 191, 2);  // 255 · (1 − 0.25)
+  const std::string svg = svgDocument(d);
+  EXPECT_EQ(svg.find("<polyline stroke-opacity"), svg.rfind("<polyline stroke-opacity"));  // only the faded one
+  EXPECT_NE(svg.find("stroke-opacity=\"0.250\" points"), std::string::npos) << svg;
+  d.layers[0].polylines[1].opacity = 1.5;
+  EXPECT_THROW(rasterize(d, Background::White), ParameterError);
+}

@@ -283,3 +283,36 @@ TEST_F(PipelineTest, EveryOfferedLineTypeRunsOnAClosedSurface) {
   for (const LineTypeStats& s : r.lines)
     if (s.type == LineType::Boundary || s.type == LineType::Crease) EXPECT_EQ(s.polylines, 0u) << toString(s.type);
 }
+
+TEST(StrengthOpacity, QuarterAtTheReferenceSolidFromFourTimesIt) {
+  EXPECT_DOUBLE_EQ(strengthOpacity(1, 1), 0.25);
+  EXPECT_DOUBLE_EQ(strengthOpacity(0.5, 1), 0.25);
+  EXPECT_DOUBLE_EQ(strengthOpacity(2.5, 1), 0.625);
+  EXPECT_DOUBLE_EQ(strengthOpacity(4, 1), 1.0);
+  EXPECT_DOUBLE_EQ(strengthOpacity(40, 1), 1.0);
+  EXPECT_DOUBLE_EQ(strengthOpacity(3, 0), 1.0);  // no reference: no fading
+}
+
+TEST(PipelineFade, StrongerLinesAreMoreOpaque) {
+  Scene scene;
+  scene.mesh.path = std::string(PHOTIC_SOURCE_DIR) + "/assets/meshes/spot.obj";
+  scene.output.width = scene.output.height = 256;
+  scene.lineType(LineType::Contour).enabled = false;
+  RenderSession session;
+  const RenderResult plain = session.render(scene);
+  ASSERT_EQ(plain.drawing.layers.size(), 1u);
+  for (const auto& p : plain.drawing.layers[0].polylines) EXPECT_EQ(p.opacity, 1.0);
+  scene.lineType(LineType::Pel).fadeByStrength = true;
+  const RenderResult faded = session.render(scene);
+  const auto& pieces = faded.drawing.layers[0].polylines;
+  ASSERT_EQ(pieces.size(), plain.drawing.layers[0].polylines.size());  // the same lines, only fainter
+  double lo = 1, hi = 0;
+  for (const auto& p : pieces) {
+    lo = std::min(lo, p.opacity);
+    hi = std::max(hi, p.opacity);
+    EXPECT_GE(p.opacity, 0.25);
+    EXPECT_LE(p.opacity, 1.0);
+  }
+  EXPECT_LT(lo, 0.6);  // weak lines near the 0.3 threshold are faint
+  EXPECT_EQ(hi, 1.0);  // the strongest are solid
+}

@@ -97,11 +97,11 @@ Scene everyField() {
   dir.direction = {1, 0, 0};
   dir.region = SphereRegion{{0, 0, 0}, 1e-3};
   s.lights.auxiliary = {spot, point, dir};
-  s.lineType(LineType::Pel) = {false, {StrengthThreshold::Mode::Absolute, 0.123456789012345}, 0, {},
+  s.lineType(LineType::Pel) = {false, {StrengthThreshold::Mode::Absolute, 0.123456789012345}, 0, {}, true,
                                style("#102030", 2.5, 0.5, true), style("#a0b0c0", 0.4, 0.25, false)};
-  s.lineType(LineType::Contour) = {false, {StrengthThreshold::Mode::Percentile, 12.5}, 0, {},
+  s.lineType(LineType::Contour) = {false, {StrengthThreshold::Mode::Percentile, 12.5}, 0, {}, false,
                                    style("#ff0000", 3, 0.75, true), style("#00ff00", 0.6, 0.3, false)};
-  s.lineType(LineType::MeshContour) = {true, {StrengthThreshold::Mode::Absolute, 2}, 0, {},
+  s.lineType(LineType::MeshContour) = {true, {StrengthThreshold::Mode::Absolute, 2}, 0, {}, true,
                                        style("#0000ff", 1.1, 0.9, true), style("#123456", 0.7, 0.1, false)};
   s.lineType(LineType::SuggestiveContour).enabled = true;
   s.lineType(LineType::SuggestiveContour).trim = 0.0025;
@@ -175,6 +175,7 @@ void expectSameScene(const Scene& a, const Scene& b) {
     EXPECT_EQ(x.threshold.value, y.threshold.value);
     EXPECT_EQ(x.trim, y.trim);
     EXPECT_EQ(x.levels, y.levels);
+    EXPECT_EQ(x.fadeByStrength, y.fadeByStrength);
     expectSameStyle(x.visible, y.visible);
     expectSameStyle(x.hidden, y.hidden);
   }

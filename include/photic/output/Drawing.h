@@ -17,6 +17,8 @@ namespace photic {
 struct Polyline2D {
   std::vector<Vec2> points;
   bool closed = false;
+  // Multiplies the layer's opacity (fading by strength); in [0, 1].
+  double opacity = 1.0;
 };
 
 struct LineStyle {
@@ -50,6 +52,9 @@ struct Drawing {
 // Projects 3D polylines to pixels. Under perspective, parts behind the near
 // plane are cut away (a polyline may split in two).
 std::vector<Polyline2D> projectPolylines(const std::vector<Polyline>& lines, const Projector& projector);
+// The same, every piece of lines[i] drawn at opacity[i] (opacity.size() == lines.size()).
+std::vector<Polyline2D> projectPolylines(const std::vector<Polyline>& lines, const Projector& projector,
+                                         const std::vector<double>& opacity);
 
 // "#rrggbb" → components in [0,1]; throws ParameterError on anything else.
 struct Rgb { double r = 0, g = 0, b = 0; };

@@ -98,6 +98,9 @@ struct LineTypeSettings {
   StrengthThreshold threshold{StrengthThreshold::Mode::Absolute, 0.0};
   double trim = 0;             // the type's own trim (lines/extract.h: hasTrim, trimMeaning)
   std::vector<double> levels;  // isophotes: the levels of f (empty: the defaults)
+  // Fade each line by its strength (strengthOpacity in pipeline.h): weak
+  // lines just over the threshold faint, strong ones solid.
+  bool fadeByStrength = false;
   LineStyle visible;
   LineStyle hidden;
 };

@@ -61,6 +61,13 @@ Camera resolveCamera(const SceneCamera& camera, const MeshTransform& transform);
 // region that holds no vertex.
 LightRig resolveLights(const SceneLights& lights, const TriMesh& mesh, const MeshTransform& transform);
 
+// The opacity a line gets when its type fades by strength: the strength S
+// relative to a reference T, the applied absolute threshold (or, with no
+// threshold, the median strength of the frame's lines):
+//   opacity = clamp(0.25 + 0.75 · (S − T) / (3T), 0.25, 1),
+// so a line at the threshold is drawn at a quarter, one of 4T or more solid.
+double strengthOpacity(double strength, double reference);
+
 class RenderSession {
  public:
   RenderSession();

@@ -22,6 +22,7 @@
 #include "photic/lines/pel.h"
 #include "photic/mesh/load.h"
 #include "photic/mesh/subdivide.h"
+#include "photic/scene/pipeline.h"
 #include "photic/visibility/visibility.h"
 
 namespace fs = std::filesystem;
@@ -206,6 +207,29 @@ void BM_curvature_precompute(benchmark::State& state, std::string name) {
   }
 }
 
+// What the GUI's core does per frame: RenderSession::render of the default
+// scene (PELs + contours, visibility, projection) at the GUI's view size,
+// the orbit turning a degree per frame. Counters: the stages' mean ms.
+void BM_session_frame(benchmark::State& state, std::string name) {
+  Scene scene;
+  scene.mesh.path = modelPath(name).string();
+  scene.output.width = 920;
+  scene.output.height = 754;
+  RenderSession session;
+  session.render(scene);  // load, geometry, BVH: not part of a frame
+  std::map<std::string, double> sum;
+  int frame = 0;
+  for (auto _ : state) {
+    scene.camera.view = OrbitView{20.0 + frame++ % 360, 15, 0};
+    const RenderResult r = session.render(scene);
+    for (const auto& [stage, ms] : r.timingsMs) sum[stage] += ms;
+    benchmark::DoNotOptimize(r.drawing.layers.data());
+  }
+  const double n = double(std::max<std::int64_t>(1, state.iterations()));
+  for (const char* stage : {"lights", "pel", "contours", "visibility", "projection"})
+    state.counters[std::string(stage) + "_ms"] = sum[stage] / n;
+}
+
 void BM_occlusion_build(benchmark::State& state, std::string name) {
   Model& m = model(name);
   for (auto _ : state) {
@@ -234,6 +258,8 @@ int registerAll() {
         ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
     benchmark::RegisterBenchmark((std::string("precompute/") + name).c_str(), BM_precompute, std::string(name))
         ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);
+    benchmark::RegisterBenchmark((std::string("session_frame/") + name).c_str(), BM_session_frame, std::string(name))
+        ->Unit(benchmark::kMillisecond)->MinTime(0.5)->Repetitions(5)->ReportAggregatesOnly(true);
     benchmark::RegisterBenchmark((std::string("curvature_precompute/") + name).c_str(), BM_curvature_precompute,
                                  std::string(name))
         ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);

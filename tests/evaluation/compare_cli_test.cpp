@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "photic/output/writers.h"
+#include "support/shell.h"
 #include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
@@ -23,16 +24,8 @@ std::string compareBinary() {
   return (fs::read_symlink("/proc/self/exe").parent_path() / "photic-compare").string();
 }
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using photic::testing::quote;
+using photic::testing::readFile;
 
 struct Outcome {
   int code = -1;

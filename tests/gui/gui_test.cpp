@@ -15,6 +15,7 @@
 
 #include "photic/output/writers.h"
 #include "photic/scene/scene_io.h"
+#include "support/shell.h"
 
 namespace fs = std::filesystem;
 
@@ -39,16 +40,8 @@ std::string renderBinary() {
 
 std::string source(const std::string& rel) { return (fs::path(PHOTIC_SOURCE_DIR) / rel).string(); }
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using photic::testing::quote;
+using photic::testing::readFile;
 
 bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
 

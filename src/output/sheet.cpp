@@ -99,7 +99,7 @@ double textWidth(cairo_t* cr, const std::string& s) {
 // Drops whole UTF-8 characters from the end until text + "..." fits.
 std::string ellipsize(cairo_t* cr, std::string text, double width) {
   while (!text.empty() && textWidth(cr, text + kEllipsis) > width) {
-    // A character's continuation bytes (10xxxxxx), then its lead or ASCII byte.
+    // A character's continuation bytes (top bits 10), then its lead or ASCII byte.
     while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80) text.pop_back();
     if (!text.empty()) text.pop_back();
   }

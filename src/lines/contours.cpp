@@ -8,7 +8,6 @@
 #include <cstdint>
 
 #include "photic/geometry/Geometry.h"
-#include "photic/lines/strength.h"
 #include "photic/lines/trace.h"
 #include "edge_chains.h"
 
@@ -49,11 +48,7 @@ LineSet meshContours(const Geometry& geometry, const Camera& camera) {
     const auto& ef = topo.edgeFaces[e];
     marked[e] = ef[1] >= 0 && front[ef[0]] != front[ef[1]];
   }
-  LineSet out;
-  out.type = LineType::MeshContour;
-  out.lines = detail::chainMarkedEdges(geometry, marked);
-  computeStrengths(out.lines);
-  return out;
+  return detail::markedEdgeLines(geometry, marked, LineType::MeshContour);
 }
 
 }  // namespace photic

@@ -2,6 +2,7 @@
 #include "edge_chains.h"
 
 #include "photic/geometry/Geometry.h"
+#include "photic/lines/strength.h"
 
 namespace photic::detail {
 
@@ -63,6 +64,15 @@ std::vector<Polyline> chainMarkedEdges(const Geometry& geometry, const std::vect
   for (std::size_t e = 0; e < E; ++e)
     if (marked[e] && !used[e]) lines.push_back(walk(topo.edgeVertices[e][0], int(e)));
   return lines;
+}
+
+LineSet markedEdgeLines(const Geometry& geometry, const std::vector<std::uint8_t>& marked, LineType type) {
+  LineSet out;
+  out.type = type;
+  out.lines = chainMarkedEdges(geometry, marked);
+  out.candidates = out.lines.size();
+  computeStrengths(out.lines);
+  return out;
 }
 
 }  // namespace photic::detail

@@ -21,4 +21,8 @@ namespace photic::detail {
 // vertex and edge numbering only.
 std::vector<Polyline> chainMarkedEdges(const Geometry& geometry, const std::vector<std::uint8_t>& marked);
 
+// The line set of one edge-following type: the chains with their strengths
+// (length), every chain a candidate.
+LineSet markedEdgeLines(const Geometry& geometry, const std::vector<std::uint8_t>& marked, LineType type);
+
 }  // namespace photic::detail

@@ -10,7 +10,6 @@
 #include "edge_chains.h"
 #include "photic/core/error.h"
 #include "photic/geometry/Geometry.h"
-#include "photic/lines/strength.h"
 
 namespace photic {
 
@@ -18,12 +17,7 @@ LineSet boundaries(const Geometry& geometry) {
   const auto& topo = geometry.topology();
   std::vector<std::uint8_t> marked(topo.edgeCount());
   detail::parallelFor(topo.edgeCount(), 8192, [&](std::size_t e) { marked[e] = topo.edgeFaces[e][1] < 0; });
-  LineSet out;
-  out.type = LineType::Boundary;
-  out.lines = detail::chainMarkedEdges(geometry, marked);
-  out.candidates = out.lines.size();
-  computeStrengths(out.lines);
-  return out;
+  return detail::markedEdgeLines(geometry, marked, LineType::Boundary);
 }
 
 LineSet creases(const Geometry& geometry, double dihedralDegrees) {
@@ -41,12 +35,7 @@ LineSet creases(const Geometry& geometry, double dihedralDegrees) {
     marked[e] = f[1] >= 0 && squaredNorm(FN[f[0]]) > 0 && squaredNorm(FN[f[1]]) > 0 &&
                 dot(FN[f[0]], FN[f[1]]) < cosine;
   });
-  LineSet out;
-  out.type = LineType::Crease;
-  out.lines = detail::chainMarkedEdges(geometry, marked);
-  out.candidates = out.lines.size();
-  computeStrengths(out.lines);
-  return out;
+  return detail::markedEdgeLines(geometry, marked, LineType::Crease);
 }
 
 }  // namespace photic

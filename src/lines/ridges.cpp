@@ -20,18 +20,9 @@ namespace {
 // C → -C, so the reversed κ_max is -κ_min with direction d2 and the reversed
 // e_max is -C(d2, d2, d2).
 LineSet extremalLines(const Geometry& geometry, const RidgeParameters& params, double sign, LineType type) {
-  Curvatures smoothed;
-  CurvatureDerivatives smoothedDerivatives;
+  // Smoothing, when asked, is the geometry's (GeometryOptions::curvatureSmoothing).
   const Curvatures* K = &geometry.curvatures();
-  const CurvatureDerivatives* C = nullptr;
-  if (params.smoothing > 0) {
-    smoothed = smoothCurvatures(geometry, params.smoothing);
-    smoothedDerivatives = curvatureDerivatives(geometry, smoothed);
-    K = &smoothed;
-    C = &smoothedDerivatives;
-  } else {
-    C = &geometry.curvatureDerivatives();
-  }
+  const CurvatureDerivatives* C = &geometry.curvatureDerivatives();
   const auto& frames = geometry.tangentFrames();
   const auto& P = geometry.mesh().positions;
   const std::size_t V = P.size();

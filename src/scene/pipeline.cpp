@@ -84,6 +84,17 @@ double totalLength(const std::vector<Polyline>& lines) {
   return total;
 }
 
+// The strength a fading type is measured against: the applied absolute
+// threshold, or without one the median strength of the frame's lines.
+double fadeReference(const LineSet& set) {
+  if (set.threshold > 0) return set.threshold;
+  std::vector<double> s;
+  for (const Polyline& l : set.lines) s.push_back(l.strength);
+  if (s.empty()) return 0;
+  std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
+  return s[s.size() / 2];
+}
+
 std::string describe(double v) {
   std::ostringstream out;
   out << v;
@@ -305,31 +316,18 @@ RenderResult RenderSession::render(const Scene& scene) {
     for (Stage& st : stages) {
       const LineTypeSettings& settings = scene.lineType(st.stats.type);
       const std::string name = toString(st.stats.type);
-      DrawingLayer v{name, settings.visible, {}};
-      DrawingLayer h{name + " hidden", settings.hidden, {}};
-      if (settings.fadeByStrength) {
-        // One reference for the visible and hidden pieces of this type.
-        double reference = st.lines.threshold;
-        if (!(reference > 0)) {
-          std::vector<double> s;
-          for (const Polyline& l : st.lines.lines) s.push_back(l.strength);
-          if (!s.empty()) {
-            std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
-            reference = s[s.size() / 2];
-          }
-        }
-        auto fade = [&](const std::vector<Polyline>& pieces) {
-          std::vector<double> o;
-          o.reserve(pieces.size());
-          for (const Polyline& p : pieces) o.push_back(strengthOpacity(p.strength, reference));
-          return o;
-        };
-        v.polylines = projectPolylines(st.split.visible, projector, fade(st.split.visible));
-        h.polylines = projectPolylines(st.split.hidden, projector, fade(st.split.hidden));
-      } else {
-        v.polylines = projectPolylines(st.split.visible, projector);
-        h.polylines = projectPolylines(st.split.hidden, projector);
-      }
+      // Fading: one reference for the visible and hidden pieces of this type;
+      // 0 (no fading) gives every piece opacity 1.
+      const double reference = settings.fadeByStrength ? fadeReference(st.lines) : 0.0;
+      auto opacities = [&](const std::vector<Polyline>& pieces) {
+        std::vector<double> o;
+        o.reserve(pieces.size());
+        for (const Polyline& p : pieces) o.push_back(strengthOpacity(p.strength, reference));
+        return o;
+      };
+      DrawingLayer v{name, settings.visible, projectPolylines(st.split.visible, projector, opacities(st.split.visible))};
+      DrawingLayer h{name + " hidden", settings.hidden,
+                     projectPolylines(st.split.hidden, projector, opacities(st.split.hidden))};
       LineTypeStats& stats = st.stats;
       stats.visiblePieces = st.split.visible.size();
       stats.hiddenPieces = st.split.hidden.size();

@@ -122,11 +122,11 @@ TEST(Valleys, FlanksOfExtrudedBumpOnRegularGrid) {
 // shape operator first (σ = 2 mean edges, as rtsc users do) removes the noise.
 TEST(Ridges, EllipsoidRidgeIsItsLargestPrincipalEllipse) {
   const double a = 1.0, b = 0.7, c = 0.45, perimeter = ellipsePerimeter(a, b);
-  RidgeParameters params;
-  params.smoothing = 2.0;
+  GeometryOptions smooth;
+  smooth.curvatureSmoothing = 2.0;
   for (int level : {4, 5}) {
-    Geometry G(ellipsoid(level, a, b, c));
-    const LineSet L = ridges(G, params);
+    Geometry G(ellipsoid(level, a, b, c), smooth);
+    const LineSet L = ridges(G);
     const double off = maxAbs(L, [](const Vec3& p) { return p.z; });
     int bins[72] = {};
     for (const auto& l : L.lines)
@@ -140,18 +140,18 @@ TEST(Ridges, EllipsoidRidgeIsItsLargestPrincipalEllipse) {
     EXPECT_LT(off, 0.01);
     EXPECT_EQ(covered, 72);
     EXPECT_NEAR(L.totalLength(), perimeter, 0.01 * perimeter);
-    EXPECT_TRUE(valleys(G, params).lines.empty()) << "a convex surface has no valleys";
+    EXPECT_TRUE(valleys(G).lines.empty()) << "a convex surface has no valleys";
   }
 }
 
 // Reversing the orientation negates II and C: the valleys of the inward
 // ellipsoid are the ridges of the outward one, point for point.
 TEST(Valleys, InwardEllipsoidValleysAreOutwardRidges) {
-  RidgeParameters params;
-  params.smoothing = 2.0;
+  GeometryOptions smooth;
+  smooth.curvatureSmoothing = 2.0;
   const TriMesh m = ellipsoid(4, 1.0, 0.7, 0.45);
-  Geometry out(m), in(reversed(m));
-  const LineSet R = ridges(out, params), V = valleys(in, params);
+  Geometry out(m, smooth), in(reversed(m), smooth);
+  const LineSet R = ridges(out), V = valleys(in);
   ASSERT_FALSE(R.lines.empty());
   ASSERT_EQ(R.lines.size(), V.lines.size());
   for (std::size_t i = 0; i < R.lines.size(); ++i) {
@@ -160,14 +160,15 @@ TEST(Valleys, InwardEllipsoidValleysAreOutwardRidges) {
     for (std::size_t k = 0; k < R.lines[i].vertices.size(); ++k)
       EXPECT_LT(norm(R.lines[i].vertices[k].position - V.lines[i].vertices[k].position), 1e-6);
   }
-  EXPECT_TRUE(ridges(in, params).lines.empty());
+  EXPECT_TRUE(ridges(in).lines.empty());
 }
 
 TEST(Ridges, TrimAndThresholdDropWeakLines) {
   const TriMesh m = ellipsoid(4, 1.0, 0.7, 0.45);
-  Geometry G(m);
+  GeometryOptions smooth;
+  smooth.curvatureSmoothing = 2.0;
+  Geometry G(m, smooth);
   RidgeParameters params;
-  params.smoothing = 2.0;
   const LineSet all = ridges(G, params);
   ASSERT_FALSE(all.lines.empty());
   // κ_max on the ridge lies between b/c² ≈ 3.5 and a/c² ≈ 4.9; the trim is
@@ -187,9 +188,10 @@ TEST(Ridges, TrimAndThresholdDropWeakLines) {
 }
 
 TEST(Ridges, ResultIsIndependentOfThreadCount) {
-  Geometry G1(ellipsoid(4, 1.0, 0.7, 0.45)), G8(ellipsoid(4, 1.0, 0.7, 0.45));
+  GeometryOptions smooth;
+  smooth.curvatureSmoothing = 1.5;
+  Geometry G1(ellipsoid(4, 1.0, 0.7, 0.45), smooth), G8(ellipsoid(4, 1.0, 0.7, 0.45), smooth);
   RidgeParameters params;
-  params.smoothing = 1.5;
   LineSet one;
   {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);

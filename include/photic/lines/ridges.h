@@ -18,9 +18,8 @@ struct RidgeParameters {
   double trim = 0;
   // On the strength ∫ |κ_max| ds (dimensionless).
   StrengthThreshold threshold;
-  // σ of smoothCurvatures() in mean edge lengths before the derivative tensor
-  // is taken; 0 uses the cached raw curvatures.
-  double smoothing = 0;
+  // Smoothing of the curvatures first is a property of the Geometry
+  // (GeometryOptions::curvatureSmoothing), shared by every curvature line.
 };
 
 // Ridges: e_max = D_{t_max} κ_max = 0 with D_{t_max} e_max < 0 (κ_max is at a

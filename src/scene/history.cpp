@@ -10,21 +10,24 @@ namespace {
 std::string key(const Scene& s) { return toJson(s); }
 }  // namespace
 
-SceneHistory::SceneHistory(Scene initial) : current_(std::move(initial)), savedJson_(key(current_)) {}
+SceneHistory::SceneHistory(Scene initial)
+    : current_(std::move(initial)), currentJson_(key(current_)), savedJson_(currentJson_) {}
 
 bool SceneHistory::apply(const std::string& name, const Scene& next, const std::string& mergeKey) {
-  const std::string nextKey = key(next);
-  if (nextKey == key(current_)) return false;
+  std::string nextKey = key(next);
+  if (nextKey == currentJson_) return false;
   steps_.resize(position_);  // a new edit drops what could have been redone
   const bool merge = mergeable_ && !mergeKey.empty() && !steps_.empty() && steps_.back().mergeKey == mergeKey;
   if (merge) {
     steps_.back().after = next;
+    steps_.back().afterJson = nextKey;
   } else {
-    steps_.push_back({name, mergeKey, current_, next});
+    steps_.push_back({name, mergeKey, current_, next, currentJson_, nextKey});
     if (steps_.size() > limit_) steps_.erase(steps_.begin(), steps_.begin() + (steps_.size() - limit_));
   }
   position_ = steps_.size();
   current_ = next;
+  currentJson_ = std::move(nextKey);
   mergeable_ = true;
   return true;
 }
@@ -34,32 +37,37 @@ std::string SceneHistory::redoName() const { return canRedo() ? steps_[position_
 
 bool SceneHistory::undo() {
   if (!canUndo()) return false;
-  current_ = steps_[--position_].before;
+  const Step& step = steps_[--position_];
+  current_ = step.before;
+  currentJson_ = step.beforeJson;
   mergeable_ = false;
   return true;
 }
 
 bool SceneHistory::redo() {
   if (!canRedo()) return false;
-  current_ = steps_[position_++].after;
+  const Step& step = steps_[position_++];
+  current_ = step.after;
+  currentJson_ = step.afterJson;
   mergeable_ = false;
   return true;
 }
 
 void SceneHistory::reset(const Scene& scene) {
   current_ = scene;
+  currentJson_ = key(current_);
   steps_.clear();
   position_ = 0;
   mergeable_ = false;
-  savedJson_ = key(current_);
+  savedJson_ = currentJson_;
 }
 
 void SceneHistory::markSaved() {
-  savedJson_ = key(current_);
+  savedJson_ = currentJson_;
   mergeable_ = false;  // the step after a save starts afresh
 }
 
-bool SceneHistory::dirty() const { return key(current_) != savedJson_; }
+bool SceneHistory::dirty() const { return currentJson_ != savedJson_; }
 
 void SceneHistory::setLimit(std::size_t steps) {
   limit_ = steps == 0 ? 1 : steps;

@@ -47,11 +47,15 @@ class SceneHistory {
   void setLimit(std::size_t steps);
 
  private:
+  // Each scene travels with its JSON text, the comparison key, so that
+  // dirty() (asked every frame by a GUI) never serialises.
   struct Step {
     std::string name, mergeKey;
     Scene before, after;
+    std::string beforeJson, afterJson;
   };
   Scene current_;
+  std::string currentJson_;
   std::vector<Step> steps_;
   std::size_t position_ = 0;  // steps_[0, position_) are done
   std::size_t limit_ = 500;

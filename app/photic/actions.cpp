@@ -90,19 +90,7 @@ void showExportDialog(Ui& ui, AppState& state) {
         if (guard(state, [&] { exportDrawing(state, path); })) reportInfo(state, "exported " + path);
       },
       [&state] {
-        // The export size is part of the scene (saved with it, undoable).
-        const SceneOutput& out = state.history.current().output;
-        int size[2] = {out.width, out.height};
-        ImGui::SetNextItemWidth(200);
-        ImGui::InputInt2("size (pixels)", size);
-        if (ImGui::IsItemDeactivatedAfterEdit()) guard(state, [&] { setExportSize(state, size[0], size[1]); });
-        bool white = out.background == Background::White;
-        if (ImGui::Checkbox("white background (PNG)", &white))
-          guard(state, [&] {
-            Scene next = state.history.current();
-            next.output.background = white ? Background::White : Background::Transparent;
-            commit(state, white ? "White background" : "Transparent background", next);
-          });
+        exportSettingsWidgets(state, 200);
         ImGui::TextDisabled("The files are what photic-render writes for the saved scene.");
       });
 }

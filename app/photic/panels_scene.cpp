@@ -5,6 +5,21 @@
 
 namespace photic::gui {
 
+void exportSettingsWidgets(AppState& state, float width) {
+  const SceneOutput& out = state.history.current().output;
+  int size[2] = {out.width, out.height};
+  ImGui::SetNextItemWidth(width);
+  ImGui::InputInt2("export size (pixels)", size);
+  if (ImGui::IsItemDeactivatedAfterEdit()) guard(state, [&] { setExportSize(state, size[0], size[1]); });
+  bool white = out.background == Background::White;
+  if (ImGui::Checkbox("white background (PNG)", &white))
+    guard(state, [&] {
+      Scene next = state.history.current();
+      next.output.background = white ? Background::White : Background::Transparent;
+      commit(state, white ? "White background" : "Transparent background", next);
+    });
+}
+
 void drawSceneSection(Ui& ui, AppState& state) {
   const Scene& scene = state.history.current();
 
@@ -85,18 +100,7 @@ void drawSceneSection(Ui& ui, AppState& state) {
   }
 
   ImGui::Separator();
-  const SceneOutput& out = scene.output;
-  int size[2] = {out.width, out.height};
-  ImGui::SetNextItemWidth(140);
-  ImGui::InputInt2("export size", size);
-  if (ImGui::IsItemDeactivatedAfterEdit()) guard(state, [&] { setExportSize(state, size[0], size[1]); });
-  bool white = out.background == Background::White;
-  if (ImGui::Checkbox("white background", &white))
-    guard(state, [&] {
-      Scene next = state.history.current();
-      next.output.background = white ? Background::White : Background::Transparent;
-      commit(state, white ? "White background" : "Transparent background", next);
-    });
+  exportSettingsWidgets(state, 140);
   if (ImGui::Button("Export ... (Ctrl+E)")) showExportDialog(ui, state);
 }
 

@@ -86,6 +86,9 @@ void drawSidePanel(Ui& ui, AppState& state, double x, double y, double width, do
 void drawToolsSection(Ui& ui, AppState& state);
 void drawLinesSection(Ui& ui, AppState& state);
 void drawSceneSection(Ui& ui, AppState& state);
+// The export size and PNG background (scene.output: saved, undoable), shown
+// in the scene section and in the export dialog.
+void exportSettingsWidgets(AppState& state, float width);
 void drawLightsSection(Ui& ui, AppState& state);
 double drawMenuBar(Ui& ui, AppState& state);  // returns its height
 void drawStatusBar(Ui& ui, AppState& state, double y, double width, double height);

@@ -80,26 +80,18 @@ Curvatures estimateCurvatures(const TriMesh& mesh, const MeshTopology& topo, con
   parallelFor(V, 1024, [&](std::size_t v) {
     const Vec3 n = vertexNormals[v], uv = frames.u[v], wv = frames.w[v];
     double e = 0, f = 0, g = 0;
-    if (vertexAreas[v] > 0) {
-      for (int k = topo.vertexFaceStart[v]; k < topo.vertexFaceStart[v + 1]; ++k) {
-        const int t = topo.vertexFaces[k];
-        const auto& c = mesh.faces[t];
-        const int corner = c[0] == int(v) ? 0 : (c[1] == int(v) ? 1 : 2);
-        const double weight = cornerAreas[t][corner] / vertexAreas[v];
-        const FaceForm& Ff = form[t];
-        // The face frame rotated into the vertex's tangent plane, then the
-        // form re-expressed in (u_v, w_v): II_v(a, b) = aᵀ II_T b with a, b the
-        // vertex axes in rotated face coordinates.
-        const Vec3 fu = rotateIntoPlane(Ff.u, faceNormals[t], n), fw = rotateIntoPlane(Ff.w, faceNormals[t], n);
-        const double a0 = dot(uv, fu), a1 = dot(uv, fw), b0 = dot(wv, fu), b1 = dot(wv, fw);
-        auto form2 = [&](double x0, double x1, double y0, double y1) {
-          return x0 * (Ff.e * y0 + Ff.f * y1) + x1 * (Ff.f * y0 + Ff.g * y1);
-        };
-        e += weight * form2(a0, a1, a0, a1);
-        f += weight * form2(a0, a1, b0, b1);
-        g += weight * form2(b0, b1, b0, b1);
-      }
-    }
+    // The form re-expressed in (u_v, w_v): II_v(a, b) = aᵀ II_T b with a, b
+    // the vertex axes in rotated face coordinates.
+    forEachFaceInVertexFrame(
+        mesh, topo, faceNormals, vertexNormals, frames, cornerAreas, vertexAreas, v,
+        [&](int t) { return std::pair{form[t].u, form[t].w}; },
+        [&](int t, double weight, Vec2 a, Vec2 b) {
+          const FaceForm& Ff = form[t];
+          auto form2 = [&](Vec2 x, Vec2 y) { return x.x * (Ff.e * y.x + Ff.f * y.y) + x.y * (Ff.f * y.x + Ff.g * y.y); };
+          e += weight * form2(a, a);
+          f += weight * form2(a, b);
+          g += weight * form2(b, b);
+        });
     C.e[v] = e;
     C.f[v] = f;
     C.g[v] = g;

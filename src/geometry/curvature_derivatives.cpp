@@ -138,28 +138,22 @@ CurvatureDerivatives estimateCurvatureDerivatives(const TriMesh& mesh, const Mes
   D.c.assign(V, 0);
   D.d.assign(V, 0);
   parallelFor(V, 1024, [&](std::size_t v) {
-    if (!(vertexAreas[v] > 0)) return;
-    const Vec3 n = vertexNormals[v], uv = frames.u[v], wv = frames.w[v];
     double a = 0, b = 0, c = 0, d = 0;
-    for (int k = topo.vertexFaceStart[v]; k < topo.vertexFaceStart[v + 1]; ++k) {
-      const int t = topo.vertexFaces[k];
-      const auto& corner = mesh.faces[t];
-      const int i = corner[0] == int(v) ? 0 : (corner[1] == int(v) ? 1 : 2);
-      const double weight = cornerAreas[t][i] / vertexAreas[v];
-      const FaceTensor& T = tensor[t];
-      // The face frame rotated into the vertex plane; the vertex axes in
-      // those rotated face coordinates, then C evaluated on them.
-      const Vec3 fu = rotateIntoPlane(T.u, faceNormals[t], n), fw = rotateIntoPlane(T.w, faceNormals[t], n);
-      const double p0 = dot(uv, fu), p1 = dot(uv, fw), q0 = dot(wv, fu), q1 = dot(wv, fw);
-      auto C = [&](double x0, double x1, double y0, double y1, double z0, double z1) {
-        return T.a * x0 * y0 * z0 + T.b * (x0 * y0 * z1 + x0 * y1 * z0 + x1 * y0 * z0) +
-               T.c * (x0 * y1 * z1 + x1 * y0 * z1 + x1 * y1 * z0) + T.d * x1 * y1 * z1;
-      };
-      a += weight * C(p0, p1, p0, p1, p0, p1);
-      b += weight * C(p0, p1, p0, p1, q0, q1);
-      c += weight * C(p0, p1, q0, q1, q0, q1);
-      d += weight * C(q0, q1, q0, q1, q0, q1);
-    }
+    // C evaluated on the vertex axes in rotated face coordinates.
+    forEachFaceInVertexFrame(
+        mesh, topo, faceNormals, vertexNormals, frames, cornerAreas, vertexAreas, v,
+        [&](int t) { return std::pair{tensor[t].u, tensor[t].w}; },
+        [&](int t, double weight, Vec2 p, Vec2 q) {
+          const FaceTensor& T = tensor[t];
+          auto C = [&](Vec2 x, Vec2 y, Vec2 z) {
+            return T.a * x.x * y.x * z.x + T.b * (x.x * y.x * z.y + x.x * y.y * z.x + x.y * y.x * z.x) +
+                   T.c * (x.x * y.y * z.y + x.y * y.x * z.y + x.y * y.y * z.x) + T.d * x.y * y.y * z.y;
+          };
+          a += weight * C(p, p, p);
+          b += weight * C(p, p, q);
+          c += weight * C(p, q, q);
+          d += weight * C(q, q, q);
+        });
     D.a[v] = a;
     D.b[v] = b;
     D.c[v] = c;

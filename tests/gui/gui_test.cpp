@@ -43,6 +43,22 @@ std::string source(const std::string& rel) { return (fs::path(PHOTIC_SOURCE_DIR)
 using photic::testing::quote;
 using photic::testing::readFile;
 
+// photic as a shell word, with what a sanitized build needs in front of it.
+// Only the program gets it: preloaded into xvfb-run's own helpers (xauth, rm)
+// the driver made xvfb-run's clean-up fail and exit 5 whatever photic returned.
+std::string guiCommand() {
+#if defined(__SANITIZE_ADDRESS__)
+  // Mesa unloads its driver at exit and LeakSanitizer then reports its
+  // allocations as leaks; preloading the driver keeps it mapped
+  // (STACK-NOTES.md). The order check would object to the preload.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  return "env LD_PRELOAD=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so ASAN_OPTIONS=" +
+         quote(std::string(asan ? asan : "") + ":verify_asan_link_order=0") + " " + quote(guiBinary());
+#else
+  return quote(guiBinary());
+#endif
+}
+
 bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
 
 // CMake defines PHOTIC_GUI when it builds the program; without GLFW/ImGui it
@@ -70,6 +86,7 @@ class Gui : public ::testing::Test {
                                         "-" + std::to_string(std::random_device{}()));
     fs::create_directories(dir_ / "config");
     fs::create_directories(dir_ / "state");
+    fs::create_directories(dir_ / "tmp");
     REQUIRE_GUI();
   }
   void TearDown() override {
@@ -79,20 +96,13 @@ class Gui : public ::testing::Test {
 
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
-  // Runs a shell command with the test's private XDG folders and shader cache.
+  // Runs a shell command with the test's private XDG folders, shader cache
+  // and temporary folder (xvfb-run keeps its X authority file there).
   Outcome shell(const std::string& command) const {
     const std::string out = path("stdout.txt"), err = path("stderr.txt");
-    std::string env = "env HOME=" + quote(dir_.string()) + " XDG_CONFIG_HOME=" + quote(path("config")) +
+    const std::string env = "env HOME=" + quote(dir_.string()) + " XDG_CONFIG_HOME=" + quote(path("config")) +
                       " XDG_STATE_HOME=" + quote(path("state")) + " MESA_SHADER_CACHE_DIR=" +
-                      quote(path("mesa-cache")) + " ";
-#if defined(__SANITIZE_ADDRESS__)
-    // Mesa unloads its driver at exit and LeakSanitizer then reports its
-    // allocations as leaks; preloading the driver keeps it mapped
-    // (STACK-NOTES.md). The order check would object to the preload.
-    const char* asan = std::getenv("ASAN_OPTIONS");
-    env += "LD_PRELOAD=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so ASAN_OPTIONS=" +
-           quote(std::string(asan ? asan : "") + ":verify_asan_link_order=0") + " ";
-#endif
+                      quote(path("mesa-cache")) + " TMPDIR=" + quote(path("tmp")) + " ";
     const std::string full = "cd " + quote(PHOTIC_SOURCE_DIR) + " && " + env + command + " >" + quote(out) + " 2>" +
                              quote(err);
     const int status = std::system(full.c_str());
@@ -108,7 +118,7 @@ class Gui : public ::testing::Test {
               const std::string& mesh = "assets/meshes/spot.obj") const {
     const std::string file = path("script.txt");
     std::ofstream(file) << script;
-    return shell("xvfb-run -a -s '-screen 0 1280x800x24' " + quote(guiBinary()) + " " + quote(source(mesh)) +
+    return shell("xvfb-run -a -s '-screen 0 1280x800x24' " + guiCommand() + " " + quote(source(mesh)) +
                  " --size " + kSize + " --script " + quote(file) + " " + extra);
   }
 
@@ -136,7 +146,7 @@ Counts count(const photic::RasterImage& img, int x0, int y0, int x1, int y1) {
 
 TEST(GuiNoDisplay, SaysSoAndSuggestsPhoticRender) {
   REQUIRE_GUI();
-  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + quote(guiBinary()) + " " +
+  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + guiCommand() + " " +
                           quote(source("assets/meshes/spot.obj")) + " >/dev/null 2>" + "/tmp/photic-gui-nodisplay-" +
                           std::to_string(::getpid()) + ".txt";
   const int status = std::system(cmd.c_str());

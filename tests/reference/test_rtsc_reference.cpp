@@ -89,6 +89,8 @@ Scene referenceScene(const Model& model) {
 // estimate from 500 random vertices differs from Photic's all-vertex value by
 // up to 16 %, and the trims scale with h (ridges, valleys) or h² (the others).
 // `ratio` = Photic's feature size / rtsc's.
+// PHOTIC_RTSC_HSCALE=s builds the trims from s times rtsc's feature size, to
+// see which figures lie within a trim's reach (docs/rtsc-agreement.md).
 double rtscTrim(LineType type, double ratio) {
   switch (type) {
     case LineType::SuggestiveContour: return 0.01 * ratio * ratio;
@@ -99,13 +101,15 @@ double rtscTrim(LineType type, double ratio) {
   }
 }
 
-// Photic's feature size (rtsc's definition, from Photic's curvatures) over the value rtsc used.
+// Photic's feature size (rtsc's definition, from Photic's curvatures) over the
+// value rtsc used (times PHOTIC_RTSC_HSCALE when set).
 double featureSizeRatio(const Model& model, const RenderSession& session) {
   const double rtscSize = cameraJson(model).at("rtsc_settings").at("feature_size").get<double>();
   const double photicSize = session.mesh().transform.lengthToModel(session.geometry().featureSize());
   std::printf("%-9s feature size: photic %.6g, rtsc %.6g (ratio %.3f)\n", model.name, photicSize, rtscSize,
               photicSize / rtscSize);
-  return photicSize / rtscSize;
+  const char* hs = std::getenv("PHOTIC_RTSC_HSCALE");
+  return photicSize / rtscSize / (hs ? std::atof(hs) : 1.0);
 }
 
 // One session per model for all tests: the mesh, its geometry and its BVH

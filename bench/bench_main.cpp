@@ -230,6 +230,28 @@ void BM_session_frame(benchmark::State& state, std::string name) {
     state.counters[std::string(stage) + "_ms"] = sum[stage] / n;
 }
 
+// A style-only edit (a colour, a width) in an interactive session: the kept
+// frame is recomposed, nothing is extracted or tested again (issue 8's goal:
+// a new Drawing in <= 1 ms on nefertiti).
+void BM_restyle(benchmark::State& state, std::string name) {
+  Scene scene;
+  scene.mesh.path = modelPath(name).string();
+  scene.output.width = 920;
+  scene.output.height = 754;
+  scene.camera.view = OrbitView{20, 15, 0};
+  RenderSession session;
+  session.render(scene);
+  int frame = 0;
+  for (auto _ : state) {
+    LineTypeSettings& pel = scene.lineType(LineType::Pel);
+    pel.visible.color = frame % 2 ? "#000000" : "#203040";
+    pel.visible.width = 1.0 + 0.1 * (frame++ % 5);
+    const RenderResult r = session.render(scene);
+    if (r.cachedStages.empty()) state.SkipWithError("nothing was reused");
+    benchmark::DoNotOptimize(r.drawing.layers.data());
+  }
+}
+
 void BM_occlusion_build(benchmark::State& state, std::string name) {
   Model& m = model(name);
   for (auto _ : state) {
@@ -260,6 +282,8 @@ int registerAll() {
         ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);
     benchmark::RegisterBenchmark((std::string("session_frame/") + name).c_str(), BM_session_frame, std::string(name))
         ->Unit(benchmark::kMillisecond)->MinTime(0.5)->Repetitions(5)->ReportAggregatesOnly(true);
+    benchmark::RegisterBenchmark((std::string("restyle/") + name).c_str(), BM_restyle, std::string(name))
+        ->Unit(benchmark::kMillisecond)->MinTime(0.3)->Repetitions(5)->ReportAggregatesOnly(true);
     benchmark::RegisterBenchmark((std::string("curvature_precompute/") + name).c_str(), BM_curvature_precompute,
                                  std::string(name))
         ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);

@@ -64,6 +64,20 @@ bool isAvailable(LineType type) { return std::find(std::begin(kAvailable), std::
 
 bool liesOnVisibilityBoundary(LineType type) { return type == LineType::Contour || type == LineType::MeshContour; }
 
+bool readsCamera(LineType type) {
+  switch (type) {
+    case LineType::Boundary:
+    case LineType::Crease:
+    case LineType::Ridge:
+    case LineType::Valley:
+    case LineType::MeanCurvatureZero:
+    case LineType::GaussianCurvatureZero: return false;
+    default: return true;
+  }
+}
+
+bool readsLights(LineType type) { return type == LineType::Pel || type == LineType::Isophote; }
+
 LineSet extractLines(LineType type, const Geometry& geometry, const PreparedLights& lights, const Camera& camera,
                      const LineParameters& params, PelWorkspace* pel) {
   LineSet out;

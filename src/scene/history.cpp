@@ -1,33 +1,24 @@
 #include "photic/scene/history.h"
 
-#include "photic/scene/scene_io.h"
-
 namespace photic {
 
-// Scenes are compared through their JSON text: the file format is the
-// definition of "the same drawing", and Scene has no operator==.
-namespace {
-std::string key(const Scene& s) { return toJson(s); }
-}  // namespace
-
-SceneHistory::SceneHistory(Scene initial)
-    : current_(std::move(initial)), currentJson_(key(current_)), savedJson_(currentJson_) {}
+// Scenes are compared with Scene's defaulted operator==: every field that
+// can change the drawing is a member, so "equal" is "the same drawing" (and
+// dirty(), asked every frame by a GUI, never serialises).
+SceneHistory::SceneHistory(Scene initial) : current_(std::move(initial)), saved_(current_) {}
 
 bool SceneHistory::apply(const std::string& name, const Scene& next, const std::string& mergeKey) {
-  std::string nextKey = key(next);
-  if (nextKey == currentJson_) return false;
+  if (next == current_) return false;
   steps_.resize(position_);  // a new edit drops what could have been redone
   const bool merge = mergeable_ && !mergeKey.empty() && !steps_.empty() && steps_.back().mergeKey == mergeKey;
   if (merge) {
     steps_.back().after = next;
-    steps_.back().afterJson = nextKey;
   } else {
-    steps_.push_back({name, mergeKey, current_, next, currentJson_, nextKey});
+    steps_.push_back({name, mergeKey, current_, next});
     if (steps_.size() > limit_) steps_.erase(steps_.begin(), steps_.begin() + (steps_.size() - limit_));
   }
   position_ = steps_.size();
   current_ = next;
-  currentJson_ = std::move(nextKey);
   mergeable_ = true;
   return true;
 }
@@ -39,7 +30,6 @@ bool SceneHistory::undo() {
   if (!canUndo()) return false;
   const Step& step = steps_[--position_];
   current_ = step.before;
-  currentJson_ = step.beforeJson;
   mergeable_ = false;
   return true;
 }
@@ -48,26 +38,24 @@ bool SceneHistory::redo() {
   if (!canRedo()) return false;
   const Step& step = steps_[position_++];
   current_ = step.after;
-  currentJson_ = step.afterJson;
   mergeable_ = false;
   return true;
 }
 
 void SceneHistory::reset(const Scene& scene) {
   current_ = scene;
-  currentJson_ = key(current_);
   steps_.clear();
   position_ = 0;
   mergeable_ = false;
-  savedJson_ = currentJson_;
+  saved_ = current_;
 }
 
 void SceneHistory::markSaved() {
-  savedJson_ = currentJson_;
+  saved_ = current_;
   mergeable_ = false;  // the step after a save starts afresh
 }
 
-bool SceneHistory::dirty() const { return currentJson_ != savedJson_; }
+bool SceneHistory::dirty() const { return !(current_ == saved_); }
 
 void SceneHistory::setLimit(std::size_t steps) {
   limit_ = steps == 0 ? 1 : steps;

@@ -3,6 +3,8 @@
 #include "photic/render/shading.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -11,9 +13,7 @@
 #include <stdexcept>
 
 #include "photic/core/error.h"
-#include "photic/lines/contours.h"
-#include "photic/lines/pel.h"
-#include "photic/lines/strength.h"
+#include "photic/lines/extract.h"
 #include "photic/render/shading.h"
 
 namespace photic {
@@ -56,46 +56,49 @@ MeshKey meshKey(const SceneMesh& m) {
   return k;
 }
 
-bool sameLight(const AuxiliaryLight& a, const AuxiliaryLight& b) {
-  return a.type == b.type && a.position == b.position && a.direction == b.direction &&
-         a.intensity == b.intensity && a.kc == b.kc && a.kl == b.kl && a.kq == b.kq &&
-         a.cutoffDegrees == b.cutoffDegrees && a.region == b.region;
-}
+// The part of the scene each cached stage reads (RenderSession::render).
+// Generations stand for upstream results: a new geometry or a new light rig
+// invalidates everything computed from the old one.
+struct ExtractionKey {
+  std::uint64_t geometry = 0, lights = 0;  // lights: 0 for types that do not read them
+  SceneCamera camera;                      // default for types that do not read it
+  StrengthThreshold threshold;
+  double trim = 0;
+  std::vector<double> levels;
+  bool onCreases = true;
+  bool operator==(const ExtractionKey&) const = default;
+};
 
-bool sameRig(const LightRig& a, const LightRig& b) {
-  if (a.main != b.main || a.mainIntensity != b.mainIntensity || a.auxiliary.size() != b.auxiliary.size())
-    return false;
-  for (std::size_t i = 0; i < a.auxiliary.size(); ++i)
-    if (!sameLight(a.auxiliary[i], b.auxiliary[i])) return false;
-  return true;
-}
+struct VisibilityKey {
+  std::uint64_t lines = 0;  // the extraction generation of the type's LineSet
+  SceneCamera camera;
+  VisibilityParameters parameters;
+  bool operator==(const VisibilityKey&) const = default;
+};
 
-double pixelLength(const std::vector<Polyline2D>& lines) {
-  double total = 0;
-  for (const Polyline2D& l : lines) {
-    const auto& p = l.points;
-    for (std::size_t i = 1; i < p.size(); ++i) total += norm(p[i] - p[i - 1]);
-    if (l.closed && p.size() > 2) total += norm(p.front() - p.back());
-  }
-  return total;
-}
+struct ShadingKey {
+  std::uint64_t geometry = 0;
+  SceneShading shading;
+  SceneCamera camera;
+  MainLight main = MainLight::Headlight;
+  int width = 0, height = 0;
+  bool operator==(const ShadingKey&) const = default;
+};
 
-double totalLength(const std::vector<Polyline>& lines) {
-  double total = 0;
-  for (const Polyline& l : lines) total += polylineLength(l);
-  return total;
-}
+struct LightsKey {
+  std::uint64_t geometry = 0;
+  SceneLights lights;
+  bool operator==(const LightsKey&) const = default;
+};
 
-// The strength a fading type is measured against: the applied absolute
-// threshold, or without one the median strength of the frame's lines.
-double fadeReference(const LineSet& set) {
-  if (set.threshold > 0) return set.threshold;
-  std::vector<double> s;
-  for (const Polyline& l : set.lines) s.push_back(l.strength);
-  if (s.empty()) return 0;
-  std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
-  return s[s.size() / 2];
-}
+// One line type's cached stages.
+struct TypeCache {
+  std::optional<ExtractionKey> extraction;
+  std::uint64_t generation = 0;  // bumped by every extraction
+  std::shared_ptr<const LineSet> lines;
+  std::optional<VisibilityKey> visibility;
+  std::shared_ptr<const VisibleLines> split;
+};
 
 std::string describe(double v) {
   std::ostringstream out;
@@ -114,18 +117,19 @@ struct RenderSession::State {
   // Shared so that a worker (the GUI's optimiser) can keep the geometry it
   // reads alive across a reload.
   std::shared_ptr<const Geometry> geometry;
+  std::uint64_t geometryGeneration = 0;  // bumped by every new Geometry
   std::unique_ptr<OcclusionTester> tester;
+  std::optional<LightsKey> lightsKey;
   std::optional<LightRig> rig;
+  std::uint64_t lightsGeneration = 0;  // bumped by every new rig
   PreparedLights prepared;
   PelWorkspace workspace;
+  std::array<TypeCache, kLineTypeCount> types;
+  std::optional<ShadingKey> shadingKey;
+  std::shared_ptr<const RasterImage> shading;
   // Time spent by prepare() since the last render, reported by that render.
   double loadMs = 0, geometryMs = 0;
 };
-
-double strengthOpacity(double strength, double reference) {
-  if (!(reference > 0) || !std::isfinite(strength)) return 1.0;
-  return std::clamp(0.25 + 0.75 * (strength - reference) / (3 * reference), 0.25, 1.0);
-}
 
 RenderSession::RenderSession() : state_(std::make_unique<State>()) {}
 RenderSession::~RenderSession() = default;
@@ -172,16 +176,14 @@ void RenderSession::prepare(const Scene& scene) {
     s.tester.reset();
     s.geometry.reset();
     s.geometryKey.reset();
+    s.lightsKey.reset();
     s.rig.reset();
     s.workspace = PelWorkspace{};
     s.mesh = std::move(loaded);
     s.key = key;
   }
 
-  const bool sameGeometry = s.geometryKey && s.geometryKey->smoothNormals == scene.geometry.smoothNormals &&
-                            s.geometryKey->smoothingRadius == scene.geometry.smoothingRadius &&
-                            s.geometryKey->curvatureSmoothing == scene.geometry.curvatureSmoothing;
-  if (!s.geometry || !sameGeometry) {
+  if (!s.geometry || !(s.geometryKey == scene.geometry)) {
     GeometryOptions options;
     options.smoothNormals = scene.geometry.smoothNormals;
     options.smoothingRadius = s.mesh->transform.lengthToNormalized(scene.geometry.smoothingRadius);
@@ -198,7 +200,11 @@ void RenderSession::prepare(const Scene& scene) {
       geometry->meanEdgeLength();
       s.geometry = std::move(geometry);
     });
-    s.rig.reset();  // prepared lights hold ring domains of the old geometry
+    // Prepared lights hold ring domains of the old geometry; every cached
+    // stage keys on the generation.
+    ++s.geometryGeneration;
+    s.lightsKey.reset();
+    s.rig.reset();
     s.geometryKey = scene.geometry;
   }
 }
@@ -275,99 +281,104 @@ RenderResult RenderSession::render(const Scene& scene) {
   result.addTiming("load", s.loadMs);
   result.addTiming("geometry", s.geometryMs);
   s.loadMs = s.geometryMs = 0;
+  // A stage that was skipped: 0 ms, and named as cached.
+  auto cached = [&](const std::string& stage) {
+    result.addTiming(stage, 0.0);
+    result.cachedStages.push_back(stage);
+  };
 
-  result.addTiming("bvh", s.tester ? 0.0 : timed([&] { s.tester = std::make_unique<OcclusionTester>(s.mesh->mesh); }));
+  if (s.tester)
+    cached("bvh");
+  else
+    result.addTiming("bvh", timed([&] { s.tester = std::make_unique<OcclusionTester>(s.mesh->mesh); }));
 
   const Camera camera = resolveCamera(scene.camera, transform);
-  result.addTiming("lights", timed([&] {
-    LightRig rig = resolveLights(scene.lights, s.mesh->mesh, transform);
-    if (!s.rig || !sameRig(*s.rig, rig)) {
-      s.prepared = prepareLights(geometry, rig);
-      s.rig = std::move(rig);
-    }
-  }));
+  const LightsKey lightsKey{s.geometryGeneration, scene.lights};
+  if (s.lightsKey == lightsKey) {
+    cached("lights");
+  } else {
+    result.addTiming("lights", timed([&] {
+      LightRig rig = resolveLights(scene.lights, s.mesh->mesh, transform);
+      // A scene edit that resolves to the same rig (a light renamed) keeps it.
+      if (!(s.rig == rig)) {
+        s.prepared = prepareLights(geometry, rig);
+        s.rig = std::move(rig);
+        ++s.lightsGeneration;
+      }
+    }));
+    s.lightsKey = lightsKey;
+  }
 
-  struct Stage {
-    LineSet lines;
-    LineTypeStats stats;
-    VisibleLines split;
-  };
-  std::vector<Stage> stages;
+  auto frame = std::make_shared<Frame>(Frame{camera, Projector(camera, scene.output.width, scene.output.height),
+                                             transform, {}, nullptr});
   for (LineType type : sceneLineTypes()) {
     const LineTypeSettings& settings = scene.lineType(type);
     if (!settings.enabled) continue;
-    Stage st;
-    st.stats.type = type;
-    result.addTiming(toString(type), timed([&] {
-      LineParameters params;
-      params.threshold = settings.threshold;
-      params.trim = settings.trim;
-      params.levels = settings.levels;
-      params.contours.onCreases = settings.onCreases;
-      st.lines = extractLines(type, geometry, s.prepared, camera, params, &s.workspace);
-      st.stats.candidates = st.lines.candidates;
-      st.stats.threshold = st.lines.threshold;
-    }));
-    st.stats.polylines = st.lines.lines.size();
-    st.stats.vertices = st.lines.vertexCount();
-    stages.push_back(std::move(st));
+    TypeCache& cache = s.types[std::size_t(type)];
+    ExtractionKey key{s.geometryGeneration, readsLights(type) ? s.lightsGeneration : 0,
+                      readsCamera(type) ? scene.camera : SceneCamera{}, settings.threshold, settings.trim,
+                      settings.levels, settings.onCreases};
+    if (cache.extraction == key) {
+      cached(toString(type));
+    } else {
+      result.addTiming(toString(type), timed([&] {
+        LineParameters params;
+        params.threshold = settings.threshold;
+        params.trim = settings.trim;
+        params.levels = settings.levels;
+        params.contours.onCreases = settings.onCreases;
+        cache.lines =
+            std::make_shared<const LineSet>(extractLines(type, geometry, s.prepared, camera, params, &s.workspace));
+      }));
+      cache.extraction = std::move(key);
+      ++cache.generation;
+    }
+    frame->lines.push_back({type, cache.lines, nullptr});
   }
 
-  result.addTiming("visibility", timed([&] {
-    for (Stage& st : stages)
-      st.split = splitByVisibility(st.lines, *s.tester, camera, geometry.meanEdgeLength(), scene.visibility,
-                                   &geometry.vertexNormals());
-  }));
-
-  Drawing& drawing = result.drawing;
-  drawing.width = scene.output.width;
-  drawing.height = scene.output.height;
-  result.addTiming("projection", timed([&] {
-    const Projector projector(camera, scene.output.width, scene.output.height);
-    std::vector<DrawingLayer> hidden, visible;
-    for (Stage& st : stages) {
-      const LineTypeSettings& settings = scene.lineType(st.stats.type);
-      const std::string name = toString(st.stats.type);
-      // Fading: one reference for the visible and hidden pieces of this type;
-      // 0 (no fading) gives every piece opacity 1.
-      const double reference = settings.fadeByStrength ? fadeReference(st.lines) : 0.0;
-      auto opacities = [&](const std::vector<Polyline>& pieces) {
-        std::vector<double> o;
-        o.reserve(pieces.size());
-        for (const Polyline& p : pieces) o.push_back(strengthOpacity(p.strength, reference));
-        return o;
-      };
-      DrawingLayer v{name, settings.visible, projectPolylines(st.split.visible, projector, opacities(st.split.visible))};
-      DrawingLayer h{name + " hidden", settings.hidden,
-                     projectPolylines(st.split.hidden, projector, opacities(st.split.hidden))};
-      LineTypeStats& stats = st.stats;
-      stats.visiblePieces = st.split.visible.size();
-      stats.hiddenPieces = st.split.hidden.size();
-      stats.visibleLengthModel = transform.lengthToModel(totalLength(st.split.visible));
-      stats.hiddenLengthModel = transform.lengthToModel(totalLength(st.split.hidden));
-      stats.visibleLengthPixels = pixelLength(v.polylines);
-      stats.hiddenLengthPixels = pixelLength(h.polylines);
-      visible.push_back(std::move(v));
-      if (scene.output.hiddenLines) hidden.push_back(std::move(h));
+  bool allVisibilityCached = true;
+  const double visibilityMs = timed([&] {
+    for (FrameLines& fl : frame->lines) {
+      TypeCache& cache = s.types[std::size_t(fl.type)];
+      const VisibilityKey key{cache.generation, scene.camera, scene.visibility};
+      if (!(cache.visibility == key)) {
+        allVisibilityCached = false;
+        cache.split = std::make_shared<const VisibleLines>(splitByVisibility(
+            *cache.lines, *s.tester, camera, geometry.meanEdgeLength(), scene.visibility, &geometry.vertexNormals()));
+        cache.visibility = key;
+      }
+      fl.split = cache.split;
     }
-    // Hidden layers first: everything visible is drawn on top of them.
-    for (auto& l : hidden) drawing.layers.push_back(std::move(l));
-    for (auto& l : visible) drawing.layers.push_back(std::move(l));
-  }));
+  });
+  if (allVisibilityCached && !frame->lines.empty())
+    cached("visibility");
+  else
+    result.addTiming("visibility", visibilityMs);
 
-  if (scene.shading.enabled)
-    result.addTiming("shading", timed([&] {
-      ShadingParameters p;
-      p.style = scene.shading.style;
-      p.light = scene.lights.main;
-      p.toonBands = scene.shading.toonBands;
-      p.ambient = scene.shading.ambient;
-      // Transparent where the model is not: the output background shows there.
-      p.background = Background::Transparent;
-      drawing.underlay = renderShaded(geometry, camera, scene.output.width, scene.output.height, p);
-    }));
+  if (scene.shading.enabled) {
+    const ShadingKey key{s.geometryGeneration, scene.shading, scene.camera, scene.lights.main, scene.output.width,
+                         scene.output.height};
+    if (s.shadingKey == key) {
+      cached("shading");
+    } else {
+      result.addTiming("shading", timed([&] {
+        ShadingParameters p;
+        p.style = scene.shading.style;
+        p.light = scene.lights.main;
+        p.toonBands = scene.shading.toonBands;
+        p.ambient = scene.shading.ambient;
+        // Transparent where the model is not: the output background shows there.
+        p.background = Background::Transparent;
+        s.shading = std::make_shared<const RasterImage>(
+            renderShaded(geometry, camera, scene.output.width, scene.output.height, p));
+      }));
+      s.shadingKey = key;
+    }
+    frame->shading = s.shading;
+  }
 
-  for (Stage& st : stages) result.lines.push_back(st.stats);
+  result.addTiming("projection", timed([&] { result.drawing = composeDrawing(*frame, scene, &result.lines); }));
+  result.frame = std::move(frame);
   return result;
 }
 

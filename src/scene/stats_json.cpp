@@ -31,6 +31,8 @@ std::string statsJson(const RenderResult& r) {
   ojson timings = ojson::object();
   for (const auto& [stage, ms] : r.timingsMs) timings[stage] = ms;
   j["timings_ms"] = timings;
+  // Stages a RenderSession reused from an earlier render (0 ms above).
+  j["cached_stages"] = r.cachedStages;
   return j.dump(2) + "\n";
 }
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "photic/core/error.h"
@@ -22,6 +23,7 @@ namespace {
 struct Pieces {
   std::vector<Polyline> visible;
   std::vector<Polyline> hidden;
+  std::vector<PieceOrigin> visibleOrigin, hiddenOrigin;  // arc lengths only; depth is added at the end
 };
 
 // The split vertex at parameter t on the segment a→b. The normal is
@@ -45,13 +47,22 @@ class LineSplitter {
   LineSplitter(const OcclusionTester& tester, const Camera& camera, const SurfaceTest& test, int steps)
       : tester_(tester), camera_(camera), test_(test), steps_(steps) {}
 
-  void split(const Polyline& line, Pieces& out) {
+  void split(const Polyline& line, std::size_t source, Pieces& out) {
     const auto& v = line.vertices;
     const std::size_t n = v.size();
     if (n < 2) return;  // SPEC 3 pieces are polylines: one vertex draws nothing
 
     vis_.resize(n);
     tester_.visible(v, camera_, test_, vis_);
+    // Arc length of each source vertex; a loop's closing segment ends at `loop`.
+    arc_.resize(n);
+    arc_[0] = 0;
+    for (std::size_t i = 1; i < n; ++i) arc_[i] = arc_[i - 1] + norm(v[i].position - v[i - 1].position);
+    const double loop = arc_[n - 1] + norm(v[0].position - v[n - 1].position);
+    auto arcAt = [&](std::size_t i, double t) {  // on segment i → i+1 (mod n)
+      const std::size_t next = (i + 1) % n;
+      return arc_[i] + t * ((next == 0 ? loop : arc_[next]) - arc_[i]);
+    };
 
     const std::size_t segments = line.closed ? n : n - 1;
     std::size_t firstChange = segments;
@@ -64,26 +75,36 @@ class LineSplitter {
       // One visibility along the whole line: it is kept as it is, and a loop
       // stays closed.
       (vis_[0] ? out.visible : out.hidden).push_back(line);
+      (vis_[0] ? out.visibleOrigin : out.hiddenOrigin).push_back({source, arc_, {}});
       return;
     }
 
     Polyline piece;
     piece.strength = line.strength;
+    PieceOrigin origin{source, {}, {}};
+    auto add = [&](const LineVertex& x, double s) {
+      piece.vertices.push_back(x);
+      origin.arcLength.push_back(s);
+    };
     auto emit = [&](bool visible) {
-      if (piece.vertices.size() >= 2) (visible ? out.visible : out.hidden).push_back(piece);
+      if (piece.vertices.size() >= 2) {
+        (visible ? out.visible : out.hidden).push_back(piece);
+        (visible ? out.visibleOrigin : out.hiddenOrigin).push_back(origin);
+      }
       piece.vertices.clear();
+      origin.arcLength.clear();
     };
 
     if (!line.closed) {
-      piece.vertices.push_back(v[0]);
+      add(v[0], 0);
       for (std::size_t i = 0; i + 1 < n; ++i) {
         if (vis_[i] != vis_[i + 1]) {
-          LineVertex s = splitVertex(v[i], v[i + 1], vis_[i] != 0);
-          piece.vertices.push_back(s);
+          const auto [x, t] = splitVertex(v[i], v[i + 1], vis_[i] != 0);
+          add(x, arcAt(i, t));
           emit(vis_[i] != 0);
-          piece.vertices.push_back(s);
+          add(x, arcAt(i, t));
         }
-        piece.vertices.push_back(v[i + 1]);
+        add(v[i + 1], arc_[i + 1]);
       }
       emit(vis_[n - 1] != 0);
       return;
@@ -92,18 +113,26 @@ class LineSplitter {
     // A loop is rotated to begin at its first visibility change, so every
     // piece is bounded by changes and the last piece ends where the first
     // began; walking all n segments from there returns to that split vertex.
+    // Vertices reached after passing the source's first vertex count on past
+    // the loop's length, so arc length increases along every piece.
     const std::size_t k = firstChange;
-    const LineVertex start = splitVertex(v[k], v[(k + 1) % n], vis_[k] != 0);
-    piece.vertices.push_back(start);
+    const auto [start, tStart] = splitVertex(v[k], v[(k + 1) % n], vis_[k] != 0);
+    add(start, arcAt(k, tStart));
     for (std::size_t j = 1; j <= n; ++j) {
       const std::size_t i = (k + j) % n;
       const std::size_t next = (i + 1) % n;
-      piece.vertices.push_back(v[i]);
+      const double wrap = i <= k ? loop : 0;
+      add(v[i], arc_[i] + wrap);
       if (vis_[i] != vis_[next]) {
-        LineVertex s = i == k ? start : splitVertex(v[i], v[next], vis_[i] != 0);
-        piece.vertices.push_back(s);
-        emit(vis_[i] != 0);
-        if (i != k) piece.vertices.push_back(s);
+        if (i == k) {
+          add(start, arcAt(k, tStart) + loop);
+          emit(vis_[i] != 0);
+        } else {
+          const auto [x, t] = splitVertex(v[i], v[next], vis_[i] != 0);
+          add(x, arcAt(i, t) + wrap);
+          emit(vis_[i] != 0);
+          add(x, arcAt(i, t) + wrap);
+        }
       }
     }
   }
@@ -112,7 +141,8 @@ class LineSplitter {
   // Bisection on a→b where a has visibility `visibleA` and b the other: each
   // step halves the interval that holds the change, and the split is the
   // middle of the last interval, so its error is at most |ab| / 2^(steps+1).
-  LineVertex splitVertex(const LineVertex& a, const LineVertex& b, bool visibleA) const {
+  // Returns the vertex and its parameter on a→b.
+  std::pair<LineVertex, double> splitVertex(const LineVertex& a, const LineVertex& b, bool visibleA) const {
     double lo = 0, hi = 1;
     for (int s = 0; s < steps_; ++s) {
       const double mid = 0.5 * (lo + hi);
@@ -121,7 +151,8 @@ class LineSplitter {
       else
         hi = mid;
     }
-    return interpolate(a, b, 0.5 * (lo + hi));
+    const double t = 0.5 * (lo + hi);
+    return {interpolate(a, b, t), t};
   }
 
   const OcclusionTester& tester_;
@@ -129,6 +160,7 @@ class LineSplitter {
   SurfaceTest test_;
   int steps_;
   std::vector<std::uint8_t> vis_;
+  std::vector<double> arc_;
 };
 
 // Lines along mesh edges (mesh contours, boundaries, creases) are tested
@@ -172,6 +204,10 @@ void validate(double meanEdgeLength, const VisibilityParameters& params) {
 
 }  // namespace
 
+double viewDepth(const Camera& camera, Vec3 p) {
+  return camera.isPerspective() ? norm(p - camera.eye) : dot(p - camera.eye, camera.forward());
+}
+
 VisibleLines splitByVisibility(const LineSet& lines, const OcclusionTester& tester, const Camera& camera,
                                double meanEdgeLength, const VisibilityParameters& params,
                                const std::vector<Vec3>* vertexNormals) {
@@ -190,7 +226,7 @@ VisibleLines splitByVisibility(const LineSet& lines, const OcclusionTester& test
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       LineSplitter splitter(tester, camera, test, params.refinementSteps);
                       for (std::size_t i = range.begin(); i != range.end(); ++i)
-                        splitter.split(lines.lines[i], perLine[i]);
+                        splitter.split(lines.lines[i], i, perLine[i]);
                     });
 
   VisibleLines result;
@@ -202,10 +238,23 @@ VisibleLines splitByVisibility(const LineSet& lines, const OcclusionTester& test
   }
   result.visible.reserve(nv);
   result.hidden.reserve(nh);
+  result.visibleOrigin.reserve(nv);
+  result.hiddenOrigin.reserve(nh);
   for (auto& p : perLine) {
     for (auto& l : p.visible) result.visible.push_back(std::move(l));
     for (auto& l : p.hidden) result.hidden.push_back(std::move(l));
+    for (auto& o : p.visibleOrigin) result.visibleOrigin.push_back(std::move(o));
+    for (auto& o : p.hiddenOrigin) result.hiddenOrigin.push_back(std::move(o));
   }
+  auto addDepth = [&](const std::vector<Polyline>& pieces, std::vector<PieceOrigin>& origins) {
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      std::vector<double>& d = origins[i].depth;
+      d.reserve(pieces[i].vertices.size());
+      for (const LineVertex& x : pieces[i].vertices) d.push_back(viewDepth(camera, x.position));
+    }
+  };
+  addDepth(result.visible, result.visibleOrigin);
+  addDepth(result.hidden, result.hiddenOrigin);
   return result;
 }
 

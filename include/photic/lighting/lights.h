@@ -30,12 +30,16 @@ struct AuxiliaryLight {
   double cutoffDegrees = 0;
   // The region S̄ this light shades: vertex indices of the mesh.
   std::vector<int> region;
+
+  bool operator==(const AuxiliaryLight&) const = default;
 };
 
 struct LightRig {
   MainLight main = MainLight::Headlight;
   double mainIntensity = 1.0;
   std::vector<AuxiliaryLight> auxiliary;
+
+  bool operator==(const LightRig&) const = default;
 };
 
 std::string toString(AuxiliaryLight::Type type);

@@ -39,6 +39,13 @@ bool isAvailable(LineType type);
 // visibility offset (SPEC 3).
 bool liesOnVisibilityBoundary(LineType type);
 
+// What an extraction reads besides the geometry and its parameters, so that a
+// caller can keep a type's lines while neither changes: the camera (the
+// view-dependent types, and the lit ones whose main light is a headlight or
+// the eye point) and the lights (PELs and isophotes).
+bool readsCamera(LineType type);
+bool readsLights(LineType type);
+
 // Extracts one line type for one frame and applies the threshold. `pel` is the
 // PEL stage's reusable workspace (may be null).
 LineSet extractLines(LineType type, const Geometry& geometry, const PreparedLights& lights, const Camera& camera,

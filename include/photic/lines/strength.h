@@ -19,6 +19,8 @@ struct StrengthThreshold {
   enum class Mode { Absolute, Percentile };
   Mode mode = Mode::Absolute;
   double value = 0;
+
+  bool operator==(const StrengthThreshold&) const = default;
 };
 
 // "0.25" → absolute 0.25; "p60" → 60th percentile. Throws ParameterError.

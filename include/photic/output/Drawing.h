@@ -26,6 +26,8 @@ struct LineStyle {
   double width = 1.5;             // pixels at the drawing's size
   double opacity = 1.0;
   bool dashed = false;
+
+  bool operator==(const LineStyle&) const = default;
 };
 
 struct DrawingLayer {

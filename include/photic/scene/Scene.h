@@ -35,6 +35,8 @@ struct SceneMesh {
   // Merge vertices at equal positions (MeshCleanOptions::weldCoincidentVertices).
   bool weldVertices = true;
   std::string sceneFile;  // the scene file the path came from (loadScene), named in load errors; not saved
+
+  bool operator==(const SceneMesh&) const = default;
 };
 
 struct SceneGeometry {
@@ -42,6 +44,8 @@ struct SceneGeometry {
   double smoothingRadius = 0;  // MODEL units; 0 = automatic (2 × mean edge length)
   // σ of the curvature smoothing in mean edge lengths (GeometryOptions), 0 = off.
   double curvatureSmoothing = 0;
+
+  bool operator==(const SceneGeometry&) const = default;
 };
 
 // Orbit around the bounding-box centre.
@@ -49,6 +53,8 @@ struct OrbitView {
   double azimuthDegrees = 0;    // about +Y; 0 looks from +Z toward -Z
   double elevationDegrees = 0;  // above the XZ plane
   double distance = 0;          // multiple of the bounding radius; 0 = frame the whole model
+
+  bool operator==(const OrbitView&) const = default;
 };
 
 // An explicit viewpoint, in model coordinates.
@@ -56,6 +62,8 @@ struct LookAtView {
   Vec3 eye{0, 0, 3};
   Vec3 target{0, 0, 0};
   Vec3 up{0, 1, 0};
+
+  bool operator==(const LookAtView&) const = default;
 };
 
 struct SceneCamera {
@@ -63,6 +71,8 @@ struct SceneCamera {
   Camera::Projection projection = Camera::Projection::Perspective;
   double fovYDegrees = 30;  // perspective: vertical field of view, in (0, 180)
   double orthoHeight = 0;   // orthographic: MODEL units the image height spans; 0 = frame the model
+
+  bool operator==(const SceneCamera&) const = default;
 };
 
 // A region given as the vertices inside a sphere (model coordinates), so it
@@ -70,6 +80,8 @@ struct SceneCamera {
 struct SphereRegion {
   Vec3 center{0, 0, 0};
   double radius = 0;  // model units, > 0
+
+  bool operator==(const SphereRegion&) const = default;
 };
 using VertexRegion = std::vector<int>;
 using LightRegion = std::variant<SphereRegion, VertexRegion>;
@@ -88,12 +100,16 @@ struct SceneLight {
   double kc = 1.0, kl = 0.0, kq = 0.0;
   double cutoffDegrees = 0;  // spot half-angle; 0 = just cover the region
   LightRegion region = SphereRegion{};
+
+  bool operator==(const SceneLight&) const = default;
 };
 
 struct SceneLights {
   MainLight main = MainLight::Headlight;
   double mainIntensity = 1.0;
   std::vector<SceneLight> auxiliary;
+
+  bool operator==(const SceneLights&) const = default;
 };
 
 struct LineTypeSettings {
@@ -109,12 +125,16 @@ struct LineTypeSettings {
   // Contours: also the creases seen edge-on, one face toward the viewer and
   // one away (ContourParameters::onCreases, docs/feature-lines.md).
   bool onCreases = true;
+
+  bool operator==(const LineTypeSettings&) const = default;
 };
 
 struct SceneOutput {
   int width = 1024, height = 1024;
   Background background = Background::White;
   bool hiddenLines = false;  // also draw the hidden parts (dashed layers below the visible ones)
+
+  bool operator==(const SceneOutput&) const = default;
 };
 
 // A shaded render of the model under the lines (docs/shading.md): the PNG
@@ -125,6 +145,8 @@ struct SceneShading {
   ShadingStyle style = ShadingStyle::Lambert;
   int toonBands = 3;   // toon: 1..64
   double ambient = 0;  // Lambert and toon: 0..1
+
+  bool operator==(const SceneShading&) const = default;
 };
 
 struct Scene {
@@ -143,6 +165,8 @@ struct Scene {
 
   LineTypeSettings& lineType(LineType type);
   const LineTypeSettings& lineType(LineType type) const;
+
+  bool operator==(const Scene&) const = default;
 };
 
 // The line types a scene offers, in drawing order (also the order of stats

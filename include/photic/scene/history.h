@@ -21,8 +21,8 @@ class SceneHistory {
   // A command whose `mergeKey` is non-empty and equal to the previous
   // command's (and that previous command is the newest, not undone) replaces
   // its "after" instead of adding a step: a slider dragged through a hundred
-  // values is one undo step. A `next` equal to the current scene (same JSON)
-  // records nothing. Clears the redo list. Returns whether a step was recorded
+  // values is one undo step. A `next` equal to the current scene (Scene's
+  // operator==) records nothing. Clears the redo list. Returns whether a step was recorded
   // or merged.
   bool apply(const std::string& name, const Scene& next, const std::string& mergeKey = {});
 
@@ -47,19 +47,15 @@ class SceneHistory {
   void setLimit(std::size_t steps);
 
  private:
-  // Each scene travels with its JSON text, the comparison key, so that
-  // dirty() (asked every frame by a GUI) never serialises.
   struct Step {
     std::string name, mergeKey;
     Scene before, after;
-    std::string beforeJson, afterJson;
   };
   Scene current_;
-  std::string currentJson_;
   std::vector<Step> steps_;
   std::size_t position_ = 0;  // steps_[0, position_) are done
   std::size_t limit_ = 500;
-  std::string savedJson_;
+  Scene saved_;  // the scene last marked saved, for dirty()
   bool mergeable_ = false;  // the newest step may take a merge
 };
 

@@ -14,21 +14,10 @@
 #include "photic/mesh/load.h"
 #include "photic/output/Drawing.h"
 #include "photic/scene/Scene.h"
+#include "photic/scene/frame.h"
 #include "photic/visibility/visibility.h"
 
 namespace photic {
-
-struct LineTypeStats {
-  LineType type = LineType::Pel;
-  std::size_t candidates = 0;      // polylines found before the strength threshold
-  std::size_t polylines = 0;       // kept after the threshold
-  std::size_t visiblePieces = 0;   // after splitting by visibility
-  std::size_t hiddenPieces = 0;
-  std::size_t vertices = 0;        // line vertices of the kept polylines
-  double threshold = 0;            // the resolved absolute strength threshold
-  double visibleLengthModel = 0, hiddenLengthModel = 0;  // model units
-  double visibleLengthPixels = 0, hiddenLengthPixels = 0;
-};
 
 struct MeshSummary {
   std::string path;
@@ -38,11 +27,16 @@ struct MeshSummary {
 
 struct RenderResult {
   Drawing drawing;
+  // What the drawing was composed from (frame.h); kept so that later stages
+  // and a restyle start from it.
+  std::shared_ptr<const Frame> frame;
   MeshSummary mesh;
   std::vector<LineTypeStats> lines;  // enabled types, in sceneLineTypes() order
   // Stage name → milliseconds, in the order the stages ran. Cached stages
-  // report 0. Callers append their own (e.g. "svg", "png").
+  // report 0 and are also named in cachedStages. Callers append their own
+  // (e.g. "svg", "png").
   std::vector<std::pair<std::string, double>> timingsMs;
+  std::vector<std::string> cachedStages;
 
   void addTiming(const std::string& stage, double ms) { timingsMs.emplace_back(stage, ms); }
 };
@@ -61,13 +55,6 @@ Camera resolveCamera(const SceneCamera& camera, const MeshTransform& transform);
 // region that holds no vertex.
 LightRig resolveLights(const SceneLights& lights, const TriMesh& mesh, const MeshTransform& transform);
 
-// The opacity a line gets when its type fades by strength: the strength S
-// relative to a reference T, the applied absolute threshold (or, with no
-// threshold, the median strength of the frame's lines):
-//   opacity = clamp(0.25 + 0.75 · (S − T) / (3T), 0.25, 1),
-// so a line at the threshold is drawn at a quarter, one of 4T or more solid.
-double strengthOpacity(double strength, double reference);
-
 class RenderSession {
  public:
   RenderSession();
@@ -81,8 +68,16 @@ class RenderSession {
   // mesh's transform. Throws InputError from the loader.
   void prepare(const Scene& scene);
 
-  // Runs every stage for the scene. Throws InputError (mesh) or
-  // ParameterError (scene values that do not fit the mesh).
+  // Runs the stages for the scene, each only when a scene field it reads
+  // changed since the last render (its key is that part of the scene,
+  // compared with the scene structs' operator==): mesh and cleaning → mesh;
+  // geometry options → Geometry; lights → prepared lights; per line type its
+  // parameters, plus the camera if the type reads it (readsCamera) and the
+  // lights if it reads them → LineSet; the LineSet, camera and visibility
+  // parameters → visible pieces; shading, camera, main light and size →
+  // underlay. Styles are composed into the Drawing every time
+  // (composeDrawing). Throws InputError (mesh) or ParameterError (scene
+  // values that do not fit the mesh).
   RenderResult render(const Scene& scene);
 
   // Valid after prepare()/render(). render() and prepare() rebuild the mesh

@@ -108,17 +108,39 @@ struct VisibilityParameters {
   // Bisection steps that place a visibility change along a segment
   // (each halves the uncertainty).
   int refinementSteps = 10;
+
+  bool operator==(const VisibilityParameters&) const = default;
+};
+
+// Where a visible or hidden piece comes from, so that later stages (chaining,
+// resampling, weighting strokes) need not go back to 3D: the index of its
+// source polyline in the LineSet, and per piece vertex the arc length along
+// that source (working space, from the source's first vertex; increasing
+// along the piece; on a closed source a piece that runs past the first vertex
+// continues beyond the loop's length, so take it modulo that length for the
+// position) and the depth, the view distance (perspective: to the eye;
+// orthographic: along the viewing axis from the eye's plane).
+struct PieceOrigin {
+  std::size_t source = 0;
+  std::vector<double> arcLength;
+  std::vector<double> depth;
 };
 
 struct VisibleLines {
   LineType type = LineType::Pel;
   std::vector<Polyline> visible;
   std::vector<Polyline> hidden;
+  // Parallel to visible and hidden: origin[i] describes piece i.
+  std::vector<PieceOrigin> visibleOrigin;
+  std::vector<PieceOrigin> hiddenOrigin;
 };
 
+// The view distance of p (PieceOrigin::depth).
+double viewDepth(const Camera& camera, Vec3 p);
+
 // Splits every polyline into maximal visible and hidden pieces. Pieces keep the
-// per-vertex attributes (interpolated at split points) and the source line's
-// strength. meanEdgeLength is the fallback edge length of samples without a
+// per-vertex attributes (interpolated at split points), the source line's
+// strength and their origin (PieceOrigin). meanEdgeLength is the fallback edge length of samples without a
 // face. Deterministic for any thread count.
 // vertexNormals (the smooth per-vertex normals of the tester's mesh, when
 // given) enable the back-face culling of ridges and valleys (SurfaceTest).

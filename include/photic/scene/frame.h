@@ -1,0 +1,61 @@
+// The kept frame: everything the line stages produced for one view, in one
+// place, so that later stages (strokes, media, example shading) and a
+// restyle start from it without going back to 3D. RenderSession::render
+// computes it (reusing what the scene's changes leave valid, pipeline.h) and
+// composeDrawing turns it and the scene's styles into a Drawing.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "photic/lighting/Camera.h"
+#include "photic/lines/LineSet.h"
+#include "photic/mesh/TriMesh.h"
+#include "photic/output/Drawing.h"
+#include "photic/scene/Scene.h"
+#include "photic/visibility/visibility.h"
+
+namespace photic {
+
+struct LineTypeStats {
+  LineType type = LineType::Pel;
+  std::size_t candidates = 0;      // polylines found before the strength threshold
+  std::size_t polylines = 0;       // kept after the threshold
+  std::size_t visiblePieces = 0;   // after splitting by visibility
+  std::size_t hiddenPieces = 0;
+  std::size_t vertices = 0;        // line vertices of the kept polylines
+  double threshold = 0;            // the resolved absolute strength threshold
+  double visibleLengthModel = 0, hiddenLengthModel = 0;  // model units
+  double visibleLengthPixels = 0, hiddenLengthPixels = 0;
+};
+
+// One line type of a frame. Shared: a frame that reuses a cached stage holds
+// the same data as the frame before it, without a copy.
+struct FrameLines {
+  LineType type = LineType::Pel;
+  std::shared_ptr<const LineSet> lines;       // extracted and thresholded, working space
+  std::shared_ptr<const VisibleLines> split;  // its visible and hidden pieces, with their origins
+};
+
+struct Frame {
+  Camera camera;                  // working space
+  Projector projector;            // working space → pixels at the scene's output size
+  MeshTransform transform;        // working space → model units
+  std::vector<FrameLines> lines;  // the enabled types, in sceneLineTypes() order
+  std::shared_ptr<const RasterImage> shading;  // the shaded underlay, when the scene asks for one
+};
+
+// Styles → Drawing: each type's pieces projected with frame.projector, faded
+// by strength where the type asks (strengthOpacity), hidden layers (when
+// scene.output.hiddenLines) below the visible ones, the shading as underlay.
+// Reads only the styles, fading and output flags of `scene`; the lines are
+// the frame's. Fills one LineTypeStats per frame type when `stats` is given.
+Drawing composeDrawing(const Frame& frame, const Scene& scene, std::vector<LineTypeStats>* stats = nullptr);
+
+// The opacity a line gets when its type fades by strength: the strength S
+// relative to a reference T, the applied absolute threshold (or, with no
+// threshold, the median strength of the frame's lines):
+//   opacity = clamp(0.25 + 0.75 · (S − T) / (3T), 0.25, 1),
+// so a line at the threshold is drawn at a quarter, one of 4T or more solid.
+double strengthOpacity(double strength, double reference);
+
+}  // namespace photic

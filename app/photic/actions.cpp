@@ -11,21 +11,21 @@ namespace photic::gui {
 
 namespace fs = std::filesystem;
 
-bool guard(AppState& state, const std::function<void()>& f) {
+bool guard(Feedback& feedback, const std::function<void()>& f) {
   try {
     f();
     return true;
   } catch (const std::exception& e) {
-    reportError(state, e.what());
+    reportError(feedback, e.what());
   } catch (...) {
-    reportError(state, "unexpected internal error");
+    reportError(feedback, "unexpected internal error");
   }
   return false;
 }
 
-void runBusy(Ui& ui, AppState& state, const std::string& label, std::function<void()> f) {
+void runBusy(Ui& ui, Feedback& feedback, const std::string& label, std::function<void()> f) {
   if (ui.scripted) {
-    guard(state, f);
+    guard(feedback, f);
     return;
   }
   ui.busy = Ui::Busy{label, std::move(f), 0};
@@ -38,13 +38,13 @@ std::string gestureKey(Ui& ui, const std::string& what) {
 
 namespace {
 void openNow(Ui& ui, AppState& state, const std::string& path) {
-  runBusy(ui, state, "Loading " + fs::path(path).filename().string() + " ...",
+  runBusy(ui, state.feedback, "Loading " + fs::path(path).filename().string() + " ...",
           [&state, path] { openDocument(state, path); });
 }
 }  // namespace
 
 void requestOpen(Ui& ui, AppState& state, const std::string& path) {
-  if (!ui.scripted && dirty(state)) {
+  if (!ui.scripted && dirty(state.document, state.view)) {
     ui.pending = {Ui::Pending::Kind::Open, path};
     ui.askUnsaved = true;
     return;
@@ -52,8 +52,8 @@ void requestOpen(Ui& ui, AppState& state, const std::string& path) {
   openNow(ui, state, path);
 }
 
-void requestQuit(Ui& ui, AppState& state) {
-  if (!ui.scripted && dirty(state)) {
+void requestQuit(Ui& ui, const Document& document, const ViewState& view) {
+  if (!ui.scripted && dirty(document, view)) {
     ui.pending = {Ui::Pending::Kind::Quit, ""};
     ui.askUnsaved = true;
     return;
@@ -62,32 +62,37 @@ void requestQuit(Ui& ui, AppState& state) {
 }
 
 void showOpenDialog(Ui& ui, AppState& state) {
-  ui.dialog.show(FileDialog::Mode::Open, state.openedPath.empty() ? "" : fs::path(state.openedPath).parent_path().string(),
+  const std::string& opened = state.document.openedPath;
+  ui.dialog.show(FileDialog::Mode::Open, opened.empty() ? "" : fs::path(opened).parent_path().string(),
                  [&ui, &state](const std::string& path) { requestOpen(ui, state, path); });
 }
 
-void saveOrAsk(Ui& ui, AppState& state, bool saveAs, std::function<void()> then) {
-  if (!state.hasDocument) return;
-  if (!saveAs && !state.documentPath.empty()) {
-    if (guard(state, [&] { saveDocument(state, state.documentPath); }) && then) then();
+void saveOrAsk(Ui& ui, Document& document, const ViewState& view, Feedback& feedback, bool saveAs,
+               std::function<void()> then) {
+  if (!document.open) return;
+  if (!saveAs && !document.scenePath.empty()) {
+    if (guard(feedback, [&] { saveDocument(document, view, document.scenePath); }) && then) then();
     return;
   }
   // A new scene from a mesh is offered next to the mesh, named after it.
-  std::string start = state.documentPath;
-  if (start.empty() && !state.openedPath.empty()) start = fs::path(state.openedPath).replace_extension(".json").string();
-  ui.dialog.show(FileDialog::Mode::SaveScene, start, [&state, then](const std::string& path) {
-    if (guard(state, [&] { saveDocument(state, path); }) && then) then();
+  std::string start = document.scenePath;
+  if (start.empty() && !document.openedPath.empty())
+    start = fs::path(document.openedPath).replace_extension(".json").string();
+  ui.dialog.show(FileDialog::Mode::SaveScene, start, [&document, &view, &feedback, then](const std::string& path) {
+    if (guard(feedback, [&] { saveDocument(document, view, path); }) && then) then();
   });
 }
 
 void showExportDialog(Ui& ui, AppState& state) {
-  if (!state.hasDocument) return;
-  std::string start = state.documentPath.empty() ? state.openedPath : state.documentPath;
+  const Document& document = state.document;
+  if (!document.open) return;
+  std::string start = document.scenePath.empty() ? document.openedPath : document.scenePath;
   start = fs::path(start).replace_extension(".png").string();
   ui.dialog.show(
       FileDialog::Mode::Export, start,
       [&state](const std::string& path) {
-        if (guard(state, [&] { exportDrawing(state, path); })) reportInfo(state, "exported " + path);
+        if (guard(state.feedback, [&] { exportDrawing(state.document, state.view, path); }))
+          reportInfo(state.feedback, "exported " + path);
       },
       [&state] {
         exportSettingsWidgets(state, 200);

@@ -56,13 +56,14 @@ bool changesGeometry(const Scene& a, const Scene& b) {
 
 // The session now holds another cleaned mesh (vertex numbering included):
 // the viewport uploads it again and a painted selection no longer applies.
-void meshReplaced(AppState& state) {
-  ++state.meshRevision;
-  state.selection.clear();
+void meshReplaced(ViewState& view, Tools& tools) {
+  ++view.meshRevision;
+  tools.selection.clear();
+  ++tools.selectionRevision;
 }
 
-void requireDocument(const AppState& state) {
-  if (!state.hasDocument || !state.session) throw ParameterError("no model is open (open a mesh or scene first)");
+void requireDocument(const Document& document) {
+  if (!document.open || !document.session) throw ParameterError("no model is open (open a mesh or scene first)");
 }
 
 // Renders the viewport version of `scene` with `session`; the result becomes
@@ -79,10 +80,10 @@ ViewRender renderView(RenderSession& session, const Scene& scene, Viewport viewp
   return out;
 }
 
-void store(AppState& state, ViewRender render) {
-  render.revision = state.revision;
-  render.serial = state.render.serial + 1;
-  state.render = std::move(render);
+void store(ViewState& view, ViewRender render) {
+  render.revision = view.revision;
+  render.serial = view.render.serial + 1;
+  view.render = std::move(render);
 }
 
 }  // namespace
@@ -97,23 +98,23 @@ const char* toolName(Tool tool) {
   return "orbit";
 }
 
-Scene currentScene(const AppState& state) {
-  Scene scene = state.history.current();
-  scene.camera = state.view;
+Scene currentScene(const Document& document, const ViewState& view) {
+  Scene scene = document.scene();
+  scene.camera = view.camera;
   return scene;
 }
 
-bool dirty(const AppState& state) {
-  return state.hasDocument && (state.history.dirty() || !sameCamera(state.view, state.savedView));
+bool dirty(const Document& document, const ViewState& view) {
+  return document.open && (document.history.dirty() || !sameCamera(view.camera, document.savedCamera));
 }
 
-double boundingRadius(const AppState& state) {
-  if (!state.hasDocument || !state.session) return 1.0;
-  return state.session->mesh().transform.lengthToModel(1.0);
+double boundingRadius(const Document& document) {
+  if (!document.open || !document.session) return 1.0;
+  return document.session->mesh().transform.lengthToModel(1.0);
 }
 
-double lightDiscRadius(const AppState& state) {
-  return state.lightRadiusModel > 0 ? state.lightRadiusModel : 0.05 * boundingRadius(state);
+double lightDiscRadius(const Document& document, const Tools& tools) {
+  return tools.lightRadiusModel > 0 ? tools.lightRadiusModel : 0.05 * boundingRadius(document);
 }
 
 Scene viewportScene(const Scene& scene, Viewport viewport) {
@@ -138,170 +139,179 @@ void openDocument(AppState& state, const std::string& path) {
   // optimisation reading its geometry) keeps its own.
   auto session = std::make_shared<RenderSession>();
   session->prepare(scene);
-  ViewRender render = renderView(*session, scene, state.viewport);
+  ViewRender render = renderView(*session, scene, state.view.viewport);
 
-  state.lightTool.stop();
-  state.session = std::move(session);
-  state.history.reset(scene);
-  state.view = state.savedView = state.lastGoodView = scene.camera;
-  state.hasDocument = true;
-  state.documentPath = isScene ? path : "";
-  state.openedPath = path;
-  state.selection.clear();
-  state.selectedLight = -1;
-  state.lightRadiusModel = 0;
-  ++state.revision;
-  ++state.regionRevision;
-  ++state.meshRevision;
-  store(state, std::move(render));
-  for (const auto& w : state.session->mesh().report.warnings(state.session->mesh().path)) reportInfo(state, w);
+  Document& document = state.document;
+  ViewState& view = state.view;
+  Tools& tools = state.tools;
+  tools.lightTool.stop();
+  document.session = std::move(session);
+  document.history.reset(scene);
+  view.camera = document.savedCamera = view.lastGoodCamera = scene.camera;
+  document.open = true;
+  document.scenePath = isScene ? path : "";
+  document.openedPath = path;
+  tools.selection.clear();
+  tools.selectedLight = -1;
+  tools.lightRadiusModel = 0;
+  ++tools.selectionRevision;
+  ++view.revision;
+  ++view.regionRevision;
+  ++view.meshRevision;
+  store(view, std::move(render));
+  const LoadedMesh& mesh = document.session->mesh();
+  for (const auto& w : mesh.report.warnings(mesh.path)) reportInfo(state.feedback, w);
   addRecentFile(path);
 }
 
-void saveDocument(AppState& state, const std::string& path) {
-  requireDocument(state);
+void saveDocument(Document& document, const ViewState& view, const std::string& path) {
+  requireDocument(document);
   if (lowerExtension(path) != ".json") throw ParameterError(path + ": a scene is saved as .json");
-  saveScene(currentScene(state), path);
-  state.history.markSaved();
-  state.savedView = state.view;
-  state.documentPath = path;
+  saveScene(currentScene(document, view), path);
+  document.history.markSaved();
+  document.savedCamera = view.camera;
+  document.scenePath = path;
   removeRecovery();
-  state.autosavedRevision = ~0ull;
+  document.autosavedRevision = ~0ull;
   addRecentFile(path);
 }
 
-void exportDrawing(AppState& state, const std::string& path) {
-  requireDocument(state);
+void exportDrawing(const Document& document, const ViewState& view, const std::string& path) {
+  requireDocument(document);
   const std::string ext = lowerExtension(path);
   if (ext != ".svg" && ext != ".png")
     throw ParameterError(path + ": unknown export format '" + ext + "' (expected .svg or .png)");
   // Exactly what a saved file gives photic-render: the JSON round trip.
-  const Scene scene = fromJson(toJson(currentScene(state)), path);
-  const RenderResult result = state.session->render(scene);
+  const Scene scene = fromJson(toJson(currentScene(document, view)), path);
+  const RenderResult result = document.session->render(scene);
   if (ext == ".svg") writeSvg(result.drawing, path);
   else writePng(result.drawing, path, scene.output.background);
 }
 
 void commit(AppState& state, const std::string& name, Scene next, const std::string& mergeKey) {
-  requireDocument(state);
-  next.camera = state.history.current().camera;  // the view lives outside the history
+  Document& document = state.document;
+  ViewState& view = state.view;
+  requireDocument(document);
+  next.camera = document.scene().camera;  // the view lives outside the history
   validateScene(next);
-  if (changesGeometry(state.history.current(), next)) state.lightTool.stop();
+  if (changesGeometry(document.scene(), next)) state.tools.lightTool.stop();
   Scene shown = next;
-  shown.camera = state.view;
-  ViewRender render = renderView(*state.session, shown, state.viewport);  // throws: nothing committed
-  const bool newMesh = changesMesh(state.history.current(), next);
-  if (!state.history.apply(name, next, mergeKey)) return;
-  ++state.revision;
-  ++state.regionRevision;
-  if (newMesh) meshReplaced(state);
-  store(state, std::move(render));
+  shown.camera = view.camera;
+  ViewRender render = renderView(*document.session, shown, view.viewport);  // throws: nothing committed
+  const bool newMesh = changesMesh(document.scene(), next);
+  if (!document.history.apply(name, next, mergeKey)) return;
+  ++view.revision;
+  ++view.regionRevision;
+  if (newMesh) meshReplaced(view, state.tools);
+  store(view, std::move(render));
 }
 
 namespace {
 // Undo and redo are exact (the history stores whole scenes); the render only
 // guards against a mesh that has changed on disk meanwhile.
 void step(AppState& state, bool forward) {
-  requireDocument(state);
-  const Scene before = state.history.current();
-  if (forward ? !state.history.redo() : !state.history.undo())
+  Document& document = state.document;
+  ViewState& view = state.view;
+  Tools& tools = state.tools;
+  requireDocument(document);
+  const Scene before = document.scene();
+  if (forward ? !document.history.redo() : !document.history.undo())
     throw ParameterError(forward ? "nothing to redo" : "nothing to undo");
-  if (changesGeometry(before, state.history.current())) state.lightTool.stop();
+  if (changesGeometry(before, document.scene())) tools.lightTool.stop();
   try {
-    ViewRender render = renderView(*state.session, currentScene(state), state.viewport);
-    ++state.revision;
-    ++state.regionRevision;
-    if (changesMesh(before, state.history.current())) meshReplaced(state);
-    store(state, std::move(render));
+    ViewRender render = renderView(*document.session, currentScene(document, view), view.viewport);
+    ++view.revision;
+    ++view.regionRevision;
+    if (changesMesh(before, document.scene())) meshReplaced(view, tools);
+    store(view, std::move(render));
   } catch (...) {
-    forward ? state.history.undo() : state.history.redo();
+    forward ? document.history.undo() : document.history.redo();
     throw;
   }
-  const int count = static_cast<int>(state.history.current().lights.auxiliary.size());
-  if (state.selectedLight >= count) state.selectedLight = count - 1;
+  const int count = static_cast<int>(document.scene().lights.auxiliary.size());
+  if (tools.selectedLight >= count) tools.selectedLight = count - 1;
 }
 }  // namespace
 
 void undo(AppState& state) { step(state, false); }
 void redo(AppState& state) { step(state, true); }
 
-void setView(AppState& state, const SceneCamera& camera) {
-  state.view = camera;
-  ++state.revision;
+void setView(ViewState& view, const SceneCamera& camera) {
+  view.camera = camera;
+  ++view.revision;
 }
 
-void setOrbitView(AppState& state, double azimuthDegrees, double elevationDegrees) {
-  SceneCamera c = state.view;
+void setOrbitView(ViewState& view, double azimuthDegrees, double elevationDegrees) {
+  SceneCamera c = view.camera;
   OrbitView o;
   if (const auto* old = std::get_if<OrbitView>(&c.view)) o = *old;
   o.azimuthDegrees = azimuthDegrees;
   o.elevationDegrees = elevationDegrees;
   c.view = o;
-  setView(state, c);
+  setView(view, c);
 }
 
-void resetView(AppState& state) {
-  SceneCamera c = state.view;
+void resetView(ViewState& view) {
+  SceneCamera c = view.camera;
   c.view = OrbitView{};
   c.orthoHeight = 0;
-  setView(state, c);
+  setView(view, c);
 }
 
-void setProjection(AppState& state, Camera::Projection projection) {
-  if (state.view.projection == projection) return;
-  SceneCamera c = state.view;
-  if (projection == Camera::Projection::Orthographic && state.hasDocument) {
+void setProjection(const Document& document, ViewState& view, Camera::Projection projection) {
+  if (view.camera.projection == projection) return;
+  SceneCamera c = view.camera;
+  if (projection == Camera::Projection::Orthographic && document.open) {
     // Keep the framing: the orthographic height that shows the target plane
     // as the perspective view did.
-    const Camera cam = resolveCamera(state.view, state.session->mesh().transform);
+    const MeshTransform& transform = document.session->mesh().transform;
+    const Camera cam = resolveCamera(view.camera, transform);
     const double distance = norm(cam.target - cam.eye);
-    c.orthoHeight = state.session->mesh().transform.lengthToModel(
-        2 * distance * std::tan(0.5 * cam.fovYDegrees * 3.14159265358979323846 / 180));
+    c.orthoHeight =
+        transform.lengthToModel(2 * distance * std::tan(0.5 * cam.fovYDegrees * 3.14159265358979323846 / 180));
   }
   c.projection = projection;
-  setView(state, c);
+  setView(view, c);
 }
 
-void reportError(AppState& state, const std::string& text) {
-  state.banners.push_back({text, true});
-  ++state.errorCount;
+void reportError(Feedback& feedback, const std::string& text) {
+  feedback.banners.push_back({text, true});
+  ++feedback.errorCount;
 }
 
-void reportInfo(AppState& state, const std::string& text) { state.banners.push_back({text, false}); }
+void reportInfo(Feedback& feedback, const std::string& text) { feedback.banners.push_back({text, false}); }
 
-std::optional<PendingViewRender> beginViewRender(AppState& state) {
-  if (!state.hasDocument) return std::nullopt;
-  const bool sameSize =
-      state.render.viewport.width == state.viewport.width && state.render.viewport.height == state.viewport.height;
-  if (state.render.revision == state.revision && sameSize && state.render.result) return std::nullopt;
+std::optional<PendingViewRender> beginViewRender(const Document& document, const ViewState& view) {
+  if (!document.open) return std::nullopt;
+  const ViewRender& last = view.render;
+  const bool sameSize = last.viewport.width == view.viewport.width && last.viewport.height == view.viewport.height;
+  if (last.revision == view.revision && sameSize && last.result) return std::nullopt;
   PendingViewRender pending;
-  pending.view = state.view;
-  pending.result = std::async(std::launch::async,
-                              [session = state.session, scene = currentScene(state), viewport = state.viewport] {
-                                return renderView(*session, scene, viewport);
-                              });
+  pending.view = view.camera;
+  pending.result =
+      std::async(std::launch::async, [session = document.session, scene = currentScene(document, view),
+                                      viewport = view.viewport] { return renderView(*session, scene, viewport); });
   return pending;
 }
 
-void endViewRender(AppState& state, std::optional<PendingViewRender> pending) {
+void endViewRender(const Document& document, ViewState& view, Feedback& feedback,
+                   std::optional<PendingViewRender> pending) {
   if (!pending) return;
   try {
-    store(state, pending->result.get());
-    state.lastGoodView = pending->view;
+    store(view, pending->result.get());
+    view.lastGoodCamera = pending->view;
   } catch (const std::exception& e) {
-    reportError(state, e.what());
+    reportError(feedback, e.what());
     // A view that cannot be drawn (say, zoomed into the target) is taken
     // back; anything else keeps the last drawing until the next change.
-    state.view = state.lastGoodView;
-    ++state.revision;
-    state.render.revision = state.revision;
+    view.camera = view.lastGoodCamera;
+    ++view.revision;
+    view.render.revision = view.revision;
     try {
-      store(state, renderView(*state.session, currentScene(state), state.viewport));
+      store(view, renderView(*document.session, currentScene(document, view), view.viewport));
     } catch (...) {
     }
   }
 }
-
-void updateViewRender(AppState& state) { endViewRender(state, beginViewRender(state)); }
 
 }  // namespace photic::gui

@@ -1,4 +1,4 @@
-// The state of the photic GUI and every command that changes it.
+// The state of the photic GUI, by concern, and every command that changes it.
 //
 // The UI is a function of this state: panels, the viewport and the script
 // runner read it and call the functions below, never touching the scene
@@ -8,6 +8,14 @@
 // no vertex is thrown before anything is committed, so the previous scene
 // stays intact). Commands throw on failure; the UI turns the exception into
 // a banner, the script runner into `photic: error: SCRIPT:LINE: ...`.
+//
+// The state is split by what reads it, so a panel or helper takes only the
+// parts it uses (const where it only reads): the Document (the scene's
+// history, its session, its file), the ViewState (the live camera and what
+// the 3D view last drew), the Tools (the tool, its settings, the brush
+// selection and the light optimiser) and the Feedback (messages and what the
+// script runner checks). AppState holds the four; the commands that
+// coordinate them (opening, committing, undo) take it whole.
 //
 // The view (SceneCamera) is kept beside the history, not in it: orbiting is
 // not an edit an artist wants to undo step by step. It is still part of the
@@ -41,7 +49,7 @@ struct Banner {
 // What the last viewport render produced, and for which state.
 struct ViewRender {
   std::optional<RenderResult> result;
-  std::uint64_t revision = ~0ull;  // AppState::revision it was made for
+  std::uint64_t revision = ~0ull;  // ViewState::revision it was made for
   Viewport viewport;
   LineOverlay overlay;  // the lines as the view shows them
   double renderMs = 0;  // session.render() wall time
@@ -49,52 +57,79 @@ struct ViewRender {
   std::uint64_t serial = 0;  // counts the renders kept, so the viewport knows a new one came
 };
 
-struct AppState {
+// The open model: its scene's history, the session that renders it, its file.
+struct Document {
   SceneHistory history;
-  SceneCamera view;       // the live view (outside undo, see above)
-  SceneCamera savedView;  // the view of the file on disk, for dirty()
-  SceneCamera lastGoodView;  // the last view that rendered, restored when one fails
   // Shared with a running light optimisation, which reads its geometry: a
   // newly opened file gets a fresh session, so the old one stays alive until
   // the worker has let go of it.
   std::shared_ptr<RenderSession> session;
-  bool hasDocument = false;
-  std::string documentPath;  // the scene file saved to / loaded from ("" = not saved yet)
-  std::string openedPath;    // what was opened (mesh or scene), for the title
+  bool open = false;        // a model is open (history and session hold it)
+  std::string scenePath;    // the scene file saved to / loaded from ("" = not saved yet)
+  std::string openedPath;   // what was opened (mesh or scene), for the title
+  SceneCamera savedCamera;  // the view of the file on disk, for dirty()
+  // Autosave: when the interval started, and the ViewState::revision the
+  // recovery file holds (so an unchanged document is not written again).
+  std::optional<std::chrono::steady_clock::time_point> lastAutosave;
+  std::uint64_t autosavedRevision = ~0ull;
 
+  const Scene& scene() const { return history.current(); }  // without the live view (currentScene)
+};
+
+// The 3D view: the live camera, the size it is drawn at, its display
+// choices, and what the last view render produced.
+struct ViewState {
+  SceneCamera camera;           // the live view (outside undo, see above)
+  SceneCamera lastGoodCamera;   // the last view that rendered, restored when one fails
+  Viewport viewport{640, 480};  // the size lines are rendered at (the 3D view)
+  // Display choices, not part of the scene.
+  bool ghostShading = true;  // shade the model lightly when the scene has no shading
+  bool showGizmos = true;    // light markers and region tints
+  // Cache keys of what the view draws.
+  std::uint64_t revision = 0;        // bumped by every change of the scene or the camera (the view render)
+  std::uint64_t regionRevision = 0;  // bumped when the lights' regions or their display may change (markers, tints)
+  std::uint64_t meshRevision = 0;    // bumped when the session holds another mesh (the GL buffers)
+  ViewRender render;
+};
+
+// The tools and what they work on: the brush selection and the selected
+// light are tool states, not part of the scene (and not undone).
+struct Tools {
   Tool tool = Tool::Orbit;
   double brushRadiusPixels = 24;
-  double lightRadiusModel = 0;     // light tool disc radius; 0 = 5 % of the bounding radius
-  std::vector<int> selection;      // brush region, sorted vertex ids
-  int selectedLight = -1;          // index into lights.auxiliary, -1 = none
+  double lightRadiusModel = 0;  // light tool disc radius; 0 = 5 % of the bounding radius
+  std::vector<int> selection;   // brush region, sorted vertex ids
+  int selectedLight = -1;       // index into lights.auxiliary, -1 = none
+  // Bumped when the selection or the selected light changes: the view's
+  // tints are keyed on it (with ViewState::regionRevision).
+  std::uint64_t selectionRevision = 0;
   AuxiliaryLight::Type newLightType = AuxiliaryLight::Type::Spot;
   LightGoal newLightGoal = LightGoal::AddDetail;
-  LightTool lightTool;
+  LightTool lightTool;  // the optimiser behind "Add light", on its worker thread
+};
 
-  // Viewport-only display choices (not part of the scene).
-  bool ghostShading = true;  // shade the model lightly when the scene has no shading
-  bool showGizmos = true;
-
-  Viewport viewport{640, 480};  // the size lines are rendered at (the 3D view)
-  std::uint64_t revision = 0;   // bumped by every change of what the view shows
-  std::uint64_t regionRevision = 0;  // bumped when a tinted region (selection, light regions) may change
-  std::uint64_t meshRevision = 0;    // bumped when a new session (mesh) is opened
-  ViewRender render;
-
+// What the commands report: banners for the window, and the counts the
+// script runner turns into failures.
+struct Feedback {
   std::vector<Banner> banners;
   std::uint64_t errorCount = 0;  // error banners ever shown (the script runner fails on new ones)
   int lightRunsFinished = 0;     // optimisations that ended, whichever way
   std::string lastLightError;    // why the last one did not add a light ("" = it did)
-  std::optional<std::chrono::steady_clock::time_point> lastAutosave;
-  std::uint64_t autosavedRevision = ~0ull;
 };
 
-// history.current() with the live view: the scene that is drawn, saved and exported.
-Scene currentScene(const AppState& state);
-bool dirty(const AppState& state);
+struct AppState {
+  Document document;
+  ViewState view;
+  Tools tools;
+  Feedback feedback;
+};
+
+// The document's scene with the live view: the scene that is drawn, saved and exported.
+Scene currentScene(const Document& document, const ViewState& view);
+bool dirty(const Document& document, const ViewState& view);
 // The model units of one working-space unit (the bounding radius), 1 before a mesh is loaded.
-double boundingRadius(const AppState& state);
-double lightDiscRadius(const AppState& state);  // the effective light tool radius (model units)
+double boundingRadius(const Document& document);
+double lightDiscRadius(const Document& document, const Tools& tools);  // the effective light tool radius (model units)
 
 // The scene the viewport renders: `scene` at the viewport's size, without the
 // software shading underlay (the viewport shades with OpenGL).
@@ -103,17 +138,22 @@ Scene viewportScene(const Scene& scene, Viewport viewport);
 // ---- documents -------------------------------------------------------------
 // Opens a mesh (.obj .off .ply .stl .om: a new default scene) or a scene
 // (.json). Throws InputError/ParameterError and leaves the state as it was.
+// A new document resets the view, the tools and (with its cleaning report)
+// adds banners: it takes the whole state.
 void openDocument(AppState& state, const std::string& path);
 // Atomic write of the current scene; marks it saved and remembers the path.
-void saveDocument(AppState& state, const std::string& path);
+void saveDocument(Document& document, const ViewState& view, const std::string& path);
 // The exported drawing is the pipeline's on the scene as saved (a JSON round
 // trip of the current scene, its own output size): byte-identical to
 // `photic-render SAVED.json -o PATH`. The extension picks SVG or PNG.
-void exportDrawing(AppState& state, const std::string& path);
+void exportDrawing(const Document& document, const ViewState& view, const std::string& path);
 
 // ---- edits (each one undoable command) ---------------------------------------
 // Renders `next` to validate it, then applies it to the history. The camera
 // of `next` is ignored (see setView). Throws without changing anything.
+// Besides the document and the view render, an edit may stop the light
+// optimiser (when it rebuilds the geometry the worker reads) and clear the
+// selection (when it reloads the mesh, renumbering the vertices).
 void commit(AppState& state, const std::string& name, Scene next, const std::string& mergeKey = {});
 void undo(AppState& state);
 void redo(AppState& state);
@@ -133,40 +173,42 @@ void setExportSize(AppState& state, int width, int height);
 void deleteLight(AppState& state, int index);
 
 // ---- view (outside undo) ---------------------------------------------------
-void setView(AppState& state, const SceneCamera& camera);
-void setOrbitView(AppState& state, double azimuthDegrees, double elevationDegrees);
-void resetView(AppState& state);
-void setProjection(AppState& state, Camera::Projection projection);
+void setView(ViewState& view, const SceneCamera& camera);
+void setOrbitView(ViewState& view, double azimuthDegrees, double elevationDegrees);
+void resetView(ViewState& view);
+// Switching to orthographic keeps the framing, which needs the mesh's scale.
+void setProjection(const Document& document, ViewState& view, Camera::Projection projection);
 
 // ---- selection and lights --------------------------------------------------
 // The brush at a viewport pixel: paints (or erases) the vertices under it.
-void brushAt(AppState& state, Vec2 pixel, bool erase);
-void growSelection(AppState& state, int rings);  // rings < 0 shrinks
-void clearSelection(AppState& state);
+void brushAt(const Document& document, const ViewState& view, Tools& tools, Vec2 pixel, bool erase);
+void growSelection(const Document& document, Tools& tools, Feedback& feedback, int rings);  // rings < 0 shrinks
+void clearSelection(Tools& tools);
+void selectLight(Tools& tools, int index);  // -1 = none
 // Starts the optimiser for the selection / for the disc around a clicked
-// surface point. Returns false (with a banner) when nothing is under the pixel.
-void addLightForSelection(AppState& state);
-bool addLightAtPixel(AppState& state, Vec2 pixel);
+// surface point. Returns false when nothing is under the pixel.
+void addLightForSelection(const Document& document, Tools& tools);
+bool addLightAtPixel(const Document& document, const ViewState& view, Tools& tools, Vec2 pixel);
 // Called every frame: commits a finished optimisation, reports a failed one.
 // Returns true when a light was added.
 bool pollLightTool(AppState& state);
 
 // ---- messages and housekeeping ----------------------------------------------
-void reportError(AppState& state, const std::string& text);
-void reportInfo(AppState& state, const std::string& text);
-// Renders the viewport scene when it is out of date; errors go to a banner
-// and the last good view is kept.
-void updateViewRender(AppState& state);
+void reportError(Feedback& feedback, const std::string& text);
+void reportInfo(Feedback& feedback, const std::string& text);
 
-// The same in two halves, so the frame loop can draw the mesh with OpenGL
-// while the pipeline computes the lines on other threads. Between begin and
-// end nothing may use the session but const reads of its mesh and geometry
-// (no commit, no render): the frame loop runs the panels before begin.
+// Renders the viewport scene when it is out of date, in two halves, so the
+// frame loop can draw the mesh with OpenGL while the pipeline computes the
+// lines on other threads. Between begin and end nothing may use the session
+// but const reads of its mesh and geometry (no commit, no render): the frame
+// loop runs the panels before begin. Errors go to a banner and the last good
+// view is kept.
 struct PendingViewRender {
   std::future<ViewRender> result;
   SceneCamera view;  // the view it was started for
 };
-std::optional<PendingViewRender> beginViewRender(AppState& state);
-void endViewRender(AppState& state, std::optional<PendingViewRender> pending);
+std::optional<PendingViewRender> beginViewRender(const Document& document, const ViewState& view);
+void endViewRender(const Document& document, ViewState& view, Feedback& feedback,
+                   std::optional<PendingViewRender> pending);
 
 }  // namespace photic::gui

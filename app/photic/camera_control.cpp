@@ -44,20 +44,20 @@ SceneCamera withLookAt(SceneCamera view, const Camera& working, const MeshTransf
 
 }  // namespace
 
-Camera workingCamera(const AppState& state) {
-  const MeshTransform t = state.hasDocument ? state.session->mesh().transform : MeshTransform{};
-  return resolveCamera(state.view, t);
+Camera workingCamera(const Document& document, const ViewState& view) {
+  const MeshTransform t = document.open ? document.session->mesh().transform : MeshTransform{};
+  return resolveCamera(view.camera, t);
 }
 
-void CameraDrag::begin(const AppState& state, Mode mode, Vec2 pixel) {
-  if (!state.hasDocument) return;
+void CameraDrag::begin(const Document& document, const ViewState& view, Mode mode, Vec2 pixel) {
+  if (!document.open) return;
   active_ = true;
   mode_ = mode;
   start_ = pixel;
-  startView_ = state.view;
-  startCamera_ = workingCamera(state);
-  transform_ = state.session->mesh().transform;
-  viewport_ = state.viewport;
+  startView_ = view.camera;
+  startCamera_ = workingCamera(document, view);
+  transform_ = document.session->mesh().transform;
+  viewport_ = view.viewport;
 }
 
 SceneCamera CameraDrag::at(Vec2 pixel) const {
@@ -84,10 +84,10 @@ SceneCamera CameraDrag::at(Vec2 pixel) const {
   return withLookAt(startView_, c, transform_);
 }
 
-SceneCamera zoomedView(const AppState& state, double ticks) {
-  SceneCamera view = state.view;
-  if (!state.hasDocument) return view;
-  const MeshTransform& t = state.session->mesh().transform;
+SceneCamera zoomedView(const Document& document, const ViewState& current, double ticks) {
+  SceneCamera view = current.camera;
+  if (!document.open) return view;
+  const MeshTransform& t = document.session->mesh().transform;
   const double factor = std::pow(0.85, ticks);
   if (view.projection == Camera::Projection::Orthographic) {
     const double h = view.orthoHeight > 0 ? view.orthoHeight : t.lengthToModel(2.2);

@@ -7,12 +7,12 @@
 namespace photic::gui {
 
 // The live view as the pipeline resolves it (working space).
-Camera workingCamera(const AppState& state);
+Camera workingCamera(const Document& document, const ViewState& view);
 
 class CameraDrag {
  public:
   enum class Mode { Orbit, Pan };
-  void begin(const AppState& state, Mode mode, Vec2 pixel);
+  void begin(const Document& document, const ViewState& view, Mode mode, Vec2 pixel);
   bool active() const { return active_; }
   // The view with the pointer at `pixel`, always relative to begin() so a
   // drag does not drift, whatever the number of motion events.
@@ -31,6 +31,6 @@ class CameraDrag {
 
 // The view zoomed by `ticks` wheel steps (> 0: closer). An orbit view keeps
 // its orbit form; orthographic views change their height.
-SceneCamera zoomedView(const AppState& state, double ticks);
+SceneCamera zoomedView(const Document& document, const ViewState& view, double ticks);
 
 }  // namespace photic::gui

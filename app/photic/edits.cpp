@@ -16,7 +16,7 @@ namespace photic::gui {
 
 namespace {
 
-Scene editable(const AppState& state) { return state.history.current(); }
+Scene editable(const AppState& state) { return state.document.scene(); }
 
 std::string lightLabel(const SceneLight& light, std::size_t index) {
   return light.name.empty() ? "light " + std::to_string(index + 1) : light.name;
@@ -99,80 +99,88 @@ void deleteLight(AppState& state, int index) {
   const std::string label = lightLabel(lights[index], index);
   lights.erase(lights.begin() + index);
   commit(state, "Delete " + label, next);
-  if (state.selectedLight >= static_cast<int>(lights.size())) state.selectedLight = static_cast<int>(lights.size()) - 1;
+  int& selected = state.tools.selectedLight;
+  if (selected >= static_cast<int>(lights.size())) selected = static_cast<int>(lights.size()) - 1;
 }
 
-void brushAt(AppState& state, Vec2 pixel, bool erase) {
-  if (!state.hasDocument) throw ParameterError("no model is open");
+void brushAt(const Document& document, const ViewState& view, Tools& tools, Vec2 pixel, bool erase) {
+  if (!document.open) throw ParameterError("no model is open");
   const std::vector<int> hit =
-      brushVertices(*state.session, currentScene(state), state.viewport, pixel, state.brushRadiusPixels);
+      brushVertices(*document.session, currentScene(document, view), view.viewport, pixel, tools.brushRadiusPixels);
   if (hit.empty()) return;
   std::vector<int> out;
-  if (erase)
-    std::set_difference(state.selection.begin(), state.selection.end(), hit.begin(), hit.end(), std::back_inserter(out));
-  else
-    std::set_union(state.selection.begin(), state.selection.end(), hit.begin(), hit.end(), std::back_inserter(out));
-  if (out != state.selection) {
-    state.selection = std::move(out);
-    ++state.regionRevision;
+  const std::vector<int>& selection = tools.selection;
+  if (erase) std::set_difference(selection.begin(), selection.end(), hit.begin(), hit.end(), std::back_inserter(out));
+  else std::set_union(selection.begin(), selection.end(), hit.begin(), hit.end(), std::back_inserter(out));
+  if (out != selection) {
+    tools.selection = std::move(out);
+    ++tools.selectionRevision;
   }
 }
 
-void growSelection(AppState& state, int rings) {
-  if (!state.hasDocument) throw ParameterError("no model is open");
-  if (state.selection.empty()) throw ParameterError("nothing is selected: paint a region with the brush first");
-  state.selection = growRegion(state.session->geometry(), state.selection, rings);
-  ++state.regionRevision;
-  if (state.selection.empty()) reportInfo(state, "the selection was narrower than the rings removed and is now empty");
+void growSelection(const Document& document, Tools& tools, Feedback& feedback, int rings) {
+  if (!document.open) throw ParameterError("no model is open");
+  if (tools.selection.empty()) throw ParameterError("nothing is selected: paint a region with the brush first");
+  tools.selection = growRegion(document.session->geometry(), tools.selection, rings);
+  ++tools.selectionRevision;
+  if (tools.selection.empty())
+    reportInfo(feedback, "the selection was narrower than the rings removed and is now empty");
 }
 
-void clearSelection(AppState& state) {
-  if (state.selection.empty()) return;
-  state.selection.clear();
-  ++state.regionRevision;
+void clearSelection(Tools& tools) {
+  if (tools.selection.empty()) return;
+  tools.selection.clear();
+  ++tools.selectionRevision;
+}
+
+void selectLight(Tools& tools, int index) {
+  if (tools.selectedLight == index) return;
+  tools.selectedLight = index;
+  ++tools.selectionRevision;
 }
 
 namespace {
-void startLight(AppState& state, std::vector<int> region) {
-  if (state.lightTool.running()) throw ParameterError("a light is already being optimised (cancel it first)");
-  state.lightTool.start(state.session, std::move(region), state.newLightType, state.newLightGoal,
-                        designViewOf(*state.session, state.history.current()));
+void startLight(const Document& document, Tools& tools, std::vector<int> region) {
+  if (tools.lightTool.running()) throw ParameterError("a light is already being optimised (cancel it first)");
+  tools.lightTool.start(document.session, std::move(region), tools.newLightType, tools.newLightGoal,
+                        designViewOf(*document.session, document.scene()));
 }
 }  // namespace
 
-void addLightForSelection(AppState& state) {
-  if (!state.hasDocument) throw ParameterError("no model is open");
-  if (state.selection.empty())
+void addLightForSelection(const Document& document, Tools& tools) {
+  if (!document.open) throw ParameterError("no model is open");
+  if (tools.selection.empty())
     throw ParameterError("add light: paint a region first (brush tool), or click the model with the light tool");
-  startLight(state, state.selection);
+  startLight(document, tools, tools.selection);
 }
 
-bool addLightAtPixel(AppState& state, Vec2 pixel) {
-  if (!state.hasDocument) throw ParameterError("no model is open");
-  const auto point = pickSurface(*state.session, currentScene(state), state.viewport, pixel);
+bool addLightAtPixel(const Document& document, const ViewState& view, Tools& tools, Vec2 pixel) {
+  if (!document.open) throw ParameterError("no model is open");
+  const auto point = pickSurface(*document.session, currentScene(document, view), view.viewport, pixel);
   if (!point) return false;
-  const double radius = state.session->mesh().transform.lengthToNormalized(lightDiscRadius(state));
-  std::vector<int> region = geodesicDisc(state.session->geometry(), *point, radius);
+  const double radius = document.session->mesh().transform.lengthToNormalized(lightDiscRadius(document, tools));
+  std::vector<int> region = geodesicDisc(document.session->geometry(), *point, radius);
   // The disc is shown as the selection while the optimiser runs.
-  state.selection = region;
-  ++state.regionRevision;
-  startLight(state, std::move(region));
+  tools.selection = region;
+  ++tools.selectionRevision;
+  startLight(document, tools, std::move(region));
   return true;
 }
 
 bool pollLightTool(AppState& state) {
-  auto outcome = state.lightTool.poll();
+  auto outcome = state.tools.lightTool.poll();
   if (!outcome) return false;
-  ++state.lightRunsFinished;
-  state.lastLightError.clear();
+  Feedback& feedback = state.feedback;
+  ++feedback.lightRunsFinished;
+  feedback.lastLightError.clear();
   if (outcome->cancelled) {
-    state.lastLightError = "the optimisation was cancelled";
-    reportInfo(state, "add light: " + state.lastLightError);
+    feedback.lastLightError = "the optimisation was cancelled";
+    reportInfo(feedback, "add light: " + feedback.lastLightError);
     return false;
   }
   if (!outcome->light) {
-    state.lastLightError = outcome->error;
-    reportError(state, "add light: " + outcome->error);
+    feedback.lastLightError = outcome->error;
+    reportError(feedback, "add light: " + outcome->error);
     return false;
   }
   Scene next = editable(state);
@@ -183,12 +191,12 @@ bool pollLightTool(AppState& state) {
   try {
     commit(state, "Add " + light.name + " (" + toString(outcome->goal) + ")", next);
   } catch (const std::exception& e) {
-    state.lastLightError = e.what();
-    reportError(state, std::string("add light: ") + e.what());
+    feedback.lastLightError = e.what();
+    reportError(feedback, std::string("add light: ") + e.what());
     return false;
   }
-  state.selectedLight = static_cast<int>(index);
-  clearSelection(state);
+  selectLight(state.tools, static_cast<int>(index));
+  clearSelection(state.tools);
   return true;
 }
 

@@ -35,12 +35,12 @@ Vec3 lightColor(int index) {
   return palette[index % 6];
 }
 
-std::vector<LightMarker> lightMarkers(const AppState& state) {
+std::vector<LightMarker> lightMarkers(const Document& document) {
   std::vector<LightMarker> out;
-  if (!state.hasDocument) return out;
-  const Scene& scene = state.history.current();
-  const LoadedMesh& mesh = state.session->mesh();
-  const Geometry& geometry = state.session->geometry();
+  if (!document.open) return out;
+  const Scene& scene = document.scene();
+  const LoadedMesh& mesh = document.session->mesh();
+  const Geometry& geometry = document.session->geometry();
   for (std::size_t i = 0; i < scene.lights.auxiliary.size(); ++i) {
     // Resolved one at a time, enabled, so a disabled light still shows where it would act.
     SceneLights one;
@@ -68,10 +68,11 @@ std::vector<LightMarker> lightMarkers(const AppState& state) {
   return out;
 }
 
-int markerAt(const AppState& state, const std::vector<LightMarker>& markers, Vec2 pixel, double radiusPixels) {
-  if (!state.hasDocument) return -1;
-  const Camera camera = workingCamera(state);
-  const Projector projector(camera, state.viewport.width, state.viewport.height);
+int markerAt(const Document& document, const ViewState& view, const std::vector<LightMarker>& markers, Vec2 pixel,
+             double radiusPixels) {
+  if (!document.open) return -1;
+  const Camera camera = workingCamera(document, view);
+  const Projector projector(camera, view.viewport.width, view.viewport.height);
   int best = -1;
   double bestDistance = radiusPixels;
   for (const LightMarker& m : markers) {
@@ -88,13 +89,14 @@ int markerAt(const AppState& state, const std::vector<LightMarker>& markers, Vec
 }
 
 void dragLightTo(AppState& state, int index, Vec2 pixel, const std::string& mergeKey) {
-  const auto markers = lightMarkers(state);
+  const Document& document = state.document;
+  const auto markers = lightMarkers(document);
   const LightMarker* marker = nullptr;
   for (const auto& m : markers)
     if (m.index == index) marker = &m;
   if (!marker) throw ParameterError("light " + std::to_string(index + 1) + " cannot be moved (its region is empty)");
-  const Camera camera = workingCamera(state);
-  const Projector projector(camera, state.viewport.width, state.viewport.height);
+  const Camera camera = workingCamera(document, state.view);
+  const Projector projector(camera, state.view.viewport.width, state.view.viewport.height);
   const Projector::Ray ray = projector.rayThrough(pixel);
   // The plane through the light, facing the viewer.
   const Vec3 f = camera.forward();
@@ -104,9 +106,9 @@ void dragLightTo(AppState& state, int index, Vec2 pixel, const std::string& merg
   if (!(t > 0)) return;
   const Vec3 p = ray.origin + ray.direction * t;
 
-  Scene next = state.history.current();
+  Scene next = document.scene();
   SceneLight& light = next.lights.auxiliary[index];
-  const MeshTransform& transform = state.session->mesh().transform;
+  const MeshTransform& transform = document.session->mesh().transform;
   if (light.type == AuxiliaryLight::Type::Directional) {
     const Vec3 d = normalized(marker->centroid - p);
     if (squaredNorm(d) == 0) return;

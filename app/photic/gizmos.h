@@ -17,13 +17,14 @@ struct LightMarker {
 };
 
 // One marker per light whose region resolves (disabled lights included).
-std::vector<LightMarker> lightMarkers(const AppState& state);
+std::vector<LightMarker> lightMarkers(const Document& document);
 
 // How close (viewport pixels) a press must be to a marker to grab it.
 inline constexpr double kMarkerPickPixels = 10;
 
 // The marker nearest to `pixel` within `radiusPixels` (viewport pixels), or -1.
-int markerAt(const AppState& state, const std::vector<LightMarker>& markers, Vec2 pixel, double radiusPixels);
+int markerAt(const Document& document, const ViewState& view, const std::vector<LightMarker>& markers, Vec2 pixel,
+             double radiusPixels);
 
 // Moves a light in the view plane through its current position so that it
 // lands under `pixel`: one command per drag (mergeKey). Spot lights turn to

@@ -17,34 +17,34 @@ constexpr double kClickSlopPixels = 4;  // a press and release closer than this 
 }  // namespace
 
 void pointerPress(Ui& ui, AppState& state, Button button, Vec2 pixel, bool shift) {
-  if (!state.hasDocument) return;
+  const Document& document = state.document;
+  const ViewState& view = state.view;
+  Tools& tools = state.tools;
+  if (!document.open) return;
   ui.pressPixel = pixel;
   if (button == Button::Middle || (button == Button::Left && shift)) {
-    ui.camera.begin(state, CameraDrag::Mode::Pan, pixel);
+    ui.camera.begin(document, view, CameraDrag::Mode::Pan, pixel);
     return;
   }
   if (button == Button::Right) {
-    ui.camera.begin(state, CameraDrag::Mode::Orbit, pixel);
+    ui.camera.begin(document, view, CameraDrag::Mode::Orbit, pixel);
     return;
   }
-  if (state.showGizmos) {
-    const int light = markerAt(state, lightMarkers(state), pixel, kMarkerPickPixels);
+  if (view.showGizmos) {
+    const int light = markerAt(document, view, lightMarkers(document), pixel, kMarkerPickPixels);
     if (light >= 0) {
       ui.draggedLight = light;
       ++ui.gesture;
-      if (state.selectedLight != light) {
-        state.selectedLight = light;
-        ++state.regionRevision;
-      }
+      selectLight(tools, light);
       return;
     }
   }
-  switch (state.tool) {
-    case Tool::Orbit: ui.camera.begin(state, CameraDrag::Mode::Orbit, pixel); break;
+  switch (tools.tool) {
+    case Tool::Orbit: ui.camera.begin(document, view, CameraDrag::Mode::Orbit, pixel); break;
     case Tool::Brush:
     case Tool::Erase:
       ui.painting = true;
-      guard(state, [&] { brushAt(state, pixel, state.tool == Tool::Erase); });
+      guard(state.feedback, [&] { brushAt(document, view, tools, pixel, tools.tool == Tool::Erase); });
       break;
     case Tool::Light: ui.lightClick = true; break;
   }
@@ -52,12 +52,14 @@ void pointerPress(Ui& ui, AppState& state, Button button, Vec2 pixel, bool shift
 
 void pointerMove(Ui& ui, AppState& state, Vec2 pixel) {
   if (ui.camera.active()) {
-    setView(state, ui.camera.at(pixel));
+    setView(state.view, ui.camera.at(pixel));
   } else if (ui.draggedLight >= 0) {
-    if (!guard(state, [&] { dragLightTo(state, ui.draggedLight, pixel, "light-drag#" + std::to_string(ui.gesture)); }))
+    if (!guard(state.feedback,
+               [&] { dragLightTo(state, ui.draggedLight, pixel, "light-drag#" + std::to_string(ui.gesture)); }))
       ui.draggedLight = -1;
   } else if (ui.painting) {
-    guard(state, [&] { brushAt(state, pixel, state.tool == Tool::Erase); });
+    guard(state.feedback,
+          [&] { brushAt(state.document, state.view, state.tools, pixel, state.tools.tool == Tool::Erase); });
   }
 }
 
@@ -66,24 +68,22 @@ void pointerRelease(Ui& ui, AppState& state, Button button, Vec2 pixel) {
   if (ui.camera.active()) {
     ui.camera.end();
     // A click on empty space in the orbit tool deselects the light.
-    if (button == Button::Left && click && state.tool == Tool::Orbit && state.selectedLight >= 0) {
-      state.selectedLight = -1;
-      ++state.regionRevision;
-    }
+    if (button == Button::Left && click && state.tools.tool == Tool::Orbit) selectLight(state.tools, -1);
   }
   ui.draggedLight = -1;
   ui.painting = false;
   if (ui.lightClick && button == Button::Left) {
     ui.lightClick = false;
     if (click)
-      guard(state, [&] {
-        if (!addLightAtPixel(state, pixel)) reportInfo(state, "light tool: no surface under the pointer");
+      guard(state.feedback, [&] {
+        if (!addLightAtPixel(state.document, state.view, state.tools, pixel))
+          reportInfo(state.feedback, "light tool: no surface under the pointer");
       });
   }
 }
 
-void pointerWheel(Ui& /*ui*/, AppState& state, double ticks) {
-  if (state.hasDocument && ticks != 0) setView(state, zoomedView(state, ticks));
+void pointerWheel(const Document& document, ViewState& view, double ticks) {
+  if (document.open && ticks != 0) setView(view, zoomedView(document, view, ticks));
 }
 
 void handleViewportInput(Ui& ui, AppState& state) {
@@ -100,7 +100,7 @@ void handleViewportInput(Ui& ui, AppState& state) {
   if (gesture && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) pointerMove(ui, state, pixel);
   for (int b = 0; b < 3; ++b)
     if (io.MouseReleased[b]) pointerRelease(ui, state, buttons[b], pixel);
-  if (free && io.MouseWheel != 0) pointerWheel(ui, state, io.MouseWheel);
+  if (free && io.MouseWheel != 0) pointerWheel(state.document, state.view, io.MouseWheel);
 }
 
 void handleShortcuts(Ui& ui, AppState& state) {
@@ -110,35 +110,41 @@ void handleShortcuts(Ui& ui, AppState& state) {
   const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
   if (ctrl) {
     if (pressed(GLFW_KEY_O)) showOpenDialog(ui, state);
-    if (pressed(GLFW_KEY_S)) saveOrAsk(ui, state, shift);
+    if (pressed(GLFW_KEY_S)) saveOrAsk(ui, state.document, state.view, state.feedback, shift);
     if (pressed(GLFW_KEY_E)) showExportDialog(ui, state);
-    if (pressed(GLFW_KEY_Q)) requestQuit(ui, state);
-    if (pressed(GLFW_KEY_Z) && !shift && state.history.canUndo()) guard(state, [&] { undo(state); });
-    if (((pressed(GLFW_KEY_Z) && shift) || pressed(GLFW_KEY_Y)) && state.history.canRedo())
-      guard(state, [&] { redo(state); });
+    if (pressed(GLFW_KEY_Q)) requestQuit(ui, state.document, state.view);
+    const SceneHistory& history = state.document.history;
+    if (pressed(GLFW_KEY_Z) && !shift && history.canUndo()) guard(state.feedback, [&] { undo(state); });
+    if (((pressed(GLFW_KEY_Z) && shift) || pressed(GLFW_KEY_Y)) && history.canRedo())
+      guard(state.feedback, [&] { redo(state); });
     return;
   }
   if (pressed(GLFW_KEY_F1)) ui.showHelp = !ui.showHelp;
   for (int i = 0; i < io.InputQueueCharacters.Size; ++i)
     if (io.InputQueueCharacters[i] == '?') ui.showHelp = !ui.showHelp;
   if (io.WantCaptureKeyboard) return;  // a widget has the keyboard focus
-  if (pressed(GLFW_KEY_R)) resetView(state);
+  const Document& document = state.document;
+  ViewState& view = state.view;
+  Tools& tools = state.tools;
+  Feedback& feedback = state.feedback;
+  if (pressed(GLFW_KEY_R)) resetView(view);
   if (pressed(GLFW_KEY_P))
-    setProjection(state, state.view.projection == Camera::Projection::Perspective ? Camera::Projection::Orthographic
-                                                                                  : Camera::Projection::Perspective);
-  if (pressed(GLFW_KEY_O)) state.tool = Tool::Orbit;
-  if (pressed(GLFW_KEY_B)) state.tool = Tool::Brush;
-  if (pressed(GLFW_KEY_E)) state.tool = Tool::Erase;
-  if (pressed(GLFW_KEY_L)) state.tool = Tool::Light;
-  if (pressed(GLFW_KEY_G)) guard(state, [&] { growSelection(state, 1); });
-  if (pressed(GLFW_KEY_H)) guard(state, [&] { growSelection(state, -1); });
+    setProjection(document, view,
+                  view.camera.projection == Camera::Projection::Perspective ? Camera::Projection::Orthographic
+                                                                            : Camera::Projection::Perspective);
+  if (pressed(GLFW_KEY_O)) tools.tool = Tool::Orbit;
+  if (pressed(GLFW_KEY_B)) tools.tool = Tool::Brush;
+  if (pressed(GLFW_KEY_E)) tools.tool = Tool::Erase;
+  if (pressed(GLFW_KEY_L)) tools.tool = Tool::Light;
+  if (pressed(GLFW_KEY_G)) guard(feedback, [&] { growSelection(document, tools, feedback, 1); });
+  if (pressed(GLFW_KEY_H)) guard(feedback, [&] { growSelection(document, tools, feedback, -1); });
   if (pressed(GLFW_KEY_ESCAPE)) {
-    if (state.lightTool.running()) state.lightTool.cancel();
+    if (tools.lightTool.running()) tools.lightTool.cancel();
     else if (ui.showHelp) ui.showHelp = false;
-    else clearSelection(state);
+    else clearSelection(tools);
   }
-  if ((pressed(GLFW_KEY_DELETE) || pressed(GLFW_KEY_BACKSPACE)) && state.selectedLight >= 0)
-    guard(state, [&] { deleteLight(state, state.selectedLight); });
+  if ((pressed(GLFW_KEY_DELETE) || pressed(GLFW_KEY_BACKSPACE)) && tools.selectedLight >= 0)
+    guard(feedback, [&] { deleteLight(state, tools.selectedLight); });
 }
 
 }  // namespace photic::gui

@@ -125,7 +125,7 @@ void writeScreenshot(const std::string& path, int width, int height) {
 
 // The last frame's layout (Ui::Layout) as JSON: the panel, its sections, the
 // status bar, the markers, and what layoutProblems finds wrong.
-std::string layoutJson(const Ui& ui, const AppState& state) {
+std::string layoutJson(const Ui& ui, Viewport viewport) {
   const Ui::Layout& l = ui.layout;
   std::ostringstream out;
   out << "{\"panel\": {\"top\": " << l.panelTop << ", \"height\": " << l.panelHeight
@@ -142,7 +142,7 @@ std::string layoutJson(const Ui& ui, const AppState& state) {
         << ", \"label_covers_model\": " << (m.labelCoversModel ? "true" : "false") << "}";
   }
   out << "], \"problems\": [";
-  const auto problems = layoutProblems(ui, state);
+  const auto problems = layoutProblems(ui, viewport);
   for (std::size_t i = 0; i < problems.size(); ++i) {
     std::string text = problems[i];
     std::replace(text.begin(), text.end(), '"', '\'');
@@ -205,6 +205,10 @@ int run(const Options& options, const char* argv0) {
 
   {
     AppState state;
+    Document& document = state.document;
+    ViewState& view = state.view;
+    Tools& tools = state.tools;
+    Feedback& feedback = state.feedback;
     Ui ui;
     ui.scripted = scripted;
     ViewportRenderer renderer;
@@ -222,13 +226,13 @@ int run(const Options& options, const char* argv0) {
     glfwSetWindowCloseCallback(window, [](GLFWwindow* w) {
       auto* c = static_cast<Context*>(glfwGetWindowUserPointer(w));
       glfwSetWindowShouldClose(w, GLFW_FALSE);  // the prompt decides
-      requestQuit(*c->ui, *c->state);
+      requestQuit(*c->ui, c->state->document, c->state->view);
     });
 
     const std::string input = options.input.empty() ? defaultModel(argv0) : options.input;
     if (!input.empty()) requestOpen(ui, state, input);
-    else reportInfo(state, "open a mesh or scene (File > Open, or drop a file on the window)");
-    if (scripted && state.errorCount > 0) throw std::runtime_error(state.banners.back().text);
+    else reportInfo(feedback, "open a mesh or scene (File > Open, or drop a file on the window)");
+    if (scripted && feedback.errorCount > 0) throw std::runtime_error(feedback.banners.back().text);
     if (!scripted && hasRecovery()) ui.askRecovery = true;
 
     int finalFrames = -1;  // frames left before the final screenshot
@@ -236,7 +240,7 @@ int run(const Options& options, const char* argv0) {
     auto previous = std::chrono::steady_clock::now();
     std::string title;
     while (!ui.quit) {
-      const bool animate = scripted || ui.busy || state.lightTool.running() || eagerFrames > 0;
+      const bool animate = scripted || ui.busy || tools.lightTool.running() || eagerFrames > 0;
       if (animate) glfwPollEvents();
       else glfwWaitEventsTimeout(0.25);  // idle: no busy loop on a shared machine
       if (eagerFrames > 0) --eagerFrames;
@@ -264,7 +268,7 @@ int run(const Options& options, const char* argv0) {
       if (ui.busy && ui.busy->framesShown >= 1) {
         auto job = std::move(*ui.busy);
         ui.busy.reset();
-        guard(state, job.run);
+        guard(feedback, job.run);
       }
 
       int winW = 0, winH = 0, fbW = 0, fbH = 0;
@@ -275,8 +279,8 @@ int run(const Options& options, const char* argv0) {
       const double statusHeight = ImGui::GetFrameHeight() + 8;
       const double panel = std::clamp(winW * 0.3, 260.0, 360.0);
       ui.view = {panel, menu, std::max(1.0, winW - panel), std::max(1.0, winH - menu - statusHeight), scale};
-      state.viewport = {std::max(1, int(std::lround(ui.view.width * scale))),
-                        std::max(1, int(std::lround(ui.view.height * scale)))};
+      view.viewport = {std::max(1, int(std::lround(ui.view.width * scale))),
+                       std::max(1, int(std::lround(ui.view.height * scale)))};
       // A scripted run sends its own events: the pointer Xvfb leaves in the
       // window must not paint or orbit behind the script's back.
       if (!scripted) {
@@ -288,15 +292,16 @@ int run(const Options& options, const char* argv0) {
       // pipeline computes the view's lines on other threads while this one
       // draws the mesh (software GL sets triangles up on one thread).
       drawSidePanel(ui, state, 0, menu, panel, winH - menu - statusHeight);
-      drawStatusBar(ui, state, winH - statusHeight, winW, statusHeight);
-      drawBanners(ui, state);
+      drawStatusBar(ui, document, view, tools, winH - statusHeight, winW, statusHeight);
+      drawBanners(ui, feedback);
       drawModals(ui, state);
-      const std::uint64_t before = state.render.serial;
-      auto pending = beginViewRender(state);
-      renderer.drawScene(state, ui.view, fbH);
-      endViewRender(state, std::move(pending));
-      renderer.drawLines(state, ui.view, fbH);
-      ui.layout.markers = renderer.drawOverlay(state, ui.view, fbH, ImGui::GetBackgroundDrawList(), ui.hoverPixel);
+      const std::uint64_t before = view.render.serial;
+      auto pending = beginViewRender(document, view);
+      renderer.drawScene(document, view, tools, ui.view, fbH);
+      endViewRender(document, view, feedback, std::move(pending));
+      renderer.drawLines(view, ui.view, fbH);
+      ui.layout.markers =
+          renderer.drawOverlay(document, view, tools, ui.view, fbH, ImGui::GetBackgroundDrawList(), ui.hoverPixel);
       ImGui::Render();
       glViewport(0, 0, fbW, fbH);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -320,25 +325,25 @@ int run(const Options& options, const char* argv0) {
       ui.fps = ui.fps == 0 ? 1000 / std::max(frameMs, 1e-3) : 0.9 * ui.fps + 0.1 * 1000 / std::max(frameMs, 1e-3);
       if (script && script->stats.measuring) {
         script->stats.frameMs.push_back(frameMs);
-        script->stats.coreMs.push_back(state.render.serial != before ? state.render.renderMs : 0);
-        script->stats.overlayMs.push_back(state.render.serial != before ? state.render.overlay.ms : 0);
+        script->stats.coreMs.push_back(view.render.serial != before ? view.render.renderMs : 0);
+        script->stats.overlayMs.push_back(view.render.serial != before ? view.render.overlay.ms : 0);
         script->stats.measuring = false;
       }
       if (finalFrames == 0) break;
       if (finalFrames > 0) --finalFrames;
 
-      if (!scripted) autosave(state, kAutosaveSeconds);
-      std::string name = state.openedPath.empty() ? "" : fs::path(state.documentPath.empty() ? state.openedPath
-                                                                                              : state.documentPath)
-                                                              .filename()
-                                                              .string();
-      const std::string t = "photic" + (name.empty() ? "" : " - " + name) + (dirty(state) ? " *" : "");
+      if (!scripted) autosave(document, view, feedback, kAutosaveSeconds);
+      std::string name =
+          document.openedPath.empty()
+              ? ""
+              : fs::path(document.scenePath.empty() ? document.openedPath : document.scenePath).filename().string();
+      const std::string t = "photic" + (name.empty() ? "" : " - " + name) + (dirty(document, view) ? " *" : "");
       if (t != title) glfwSetWindowTitle(window, (title = t).c_str());
     }
-    state.lightTool.stop();
+    tools.lightTool.stop();
     if (!scripted) removeRecovery();  // a clean exit: nothing to recover
     if (script && !options.stats.empty()) {
-      writeStats(script->stats, ui.view, layoutJson(ui, state), options.stats);
+      writeStats(script->stats, ui.view, layoutJson(ui, view.viewport), options.stats);
       std::cout << "wrote " << options.stats << "\n";
     }
     if (script && !script->stats.frameMs.empty()) {

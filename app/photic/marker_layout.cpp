@@ -39,12 +39,13 @@ bool markerPixel(const Projector& projector, const LightMarker& marker, Vec2& pi
   return true;
 }
 
-std::vector<MarkerPlacement> placeMarkers(const AppState& state, const std::vector<LightMarker>& markers,
-                                          const CoversModel& coversModel, int hovered,
+std::vector<MarkerPlacement> placeMarkers(const Document& document, const ViewState& view,
+                                          const std::vector<LightMarker>& markers, const CoversModel& coversModel,
+                                          int selected, int hovered,
                                           const std::function<Vec2(const std::string&)>& textSize) {
   std::vector<MarkerPlacement> out;
-  const Projector projector(workingCamera(state), state.viewport.width, state.viewport.height);
-  const auto& lights = state.history.current().lights.auxiliary;
+  const Projector projector(workingCamera(document, view), view.viewport.width, view.viewport.height);
+  const auto& lights = document.scene().lights.auxiliary;
   for (const LightMarker& m : markers) {
     MarkerPlacement p;
     p.index = m.index;
@@ -67,8 +68,8 @@ std::vector<MarkerPlacement> placeMarkers(const AppState& state, const std::vect
   }
   std::vector<std::size_t> order(out.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return out[i].index == state.selectedLight; });
-  const double W = state.viewport.width, H = state.viewport.height;
+  std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return out[i].index == selected; });
+  const double W = view.viewport.width, H = view.viewport.height;
   for (std::size_t i : order) {
     MarkerPlacement& p = out[i];
     const Vec2 size = textSize(p.text) + Vec2{2 * kLabelPadPixels, 2 * kLabelPadPixels};
@@ -95,7 +96,7 @@ std::vector<MarkerPlacement> placeMarkers(const AppState& state, const std::vect
       }
       if (found) break;
     }
-    const bool wanted = p.index == state.selectedLight || p.index == hovered;
+    const bool wanted = p.index == selected || p.index == hovered;
     if (!fallback || (!found && !wanted)) continue;
     p.label = true;
     p.labelLo = bestLo;

@@ -40,9 +40,11 @@ struct MarkerPlacement {
 
 // Places every marker in front of the eye and its label. A label that
 // cannot avoid the model is shown only for the selected or hovered light.
-// `textSize` measures a label in viewport pixels.
-std::vector<MarkerPlacement> placeMarkers(const AppState& state, const std::vector<LightMarker>& markers,
-                                          const CoversModel& coversModel, int hovered,
+// `selected` and `hovered` are light indices (-1 = none); `textSize`
+// measures a label in viewport pixels.
+std::vector<MarkerPlacement> placeMarkers(const Document& document, const ViewState& view,
+                                          const std::vector<LightMarker>& markers, const CoversModel& coversModel,
+                                          int selected, int hovered,
                                           const std::function<Vec2(const std::string&)>& textSize);
 
 }  // namespace photic::gui

@@ -61,16 +61,16 @@ std::vector<double> parseLevels(const std::string& text) {
   return out;
 }
 
-const LineTypeStats* statsOf(const AppState& state, LineType type) {
-  if (!state.render.result) return nullptr;
-  for (const auto& s : state.render.result->lines)
+const LineTypeStats* statsOf(const ViewState& view, LineType type) {
+  if (!view.render.result) return nullptr;
+  for (const auto& s : view.render.result->lines)
     if (s.type == type) return &s;
   return nullptr;
 }
 
 // The colour of a type's visible (or hidden) lines as a swatch that opens the picker.
 void colourSwatch(Ui& ui, AppState& state, LineType type, bool hidden, const char* label = "##colour") {
-  const LineTypeSettings& settings = state.history.current().lineType(type);
+  const LineTypeSettings& settings = state.document.scene().lineType(type);
   const LineStyle& style = hidden ? settings.hidden : settings.visible;
   const std::string what = toString(type) + (hidden ? " hidden" : "");
   float color[3];
@@ -79,15 +79,15 @@ void colourSwatch(Ui& ui, AppState& state, LineType type, bool hidden, const cha
   const std::string colorKey = gestureKey(ui, what + " colour");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: %s (click to change)", what.c_str(), style.color.c_str());
   if (recolored)
-    guard(state, [&] {
-      Scene next = state.history.current();
+    guard(state.feedback, [&] {
+      Scene next = state.document.scene();
       (hidden ? next.lineType(type).hidden : next.lineType(type).visible).color = hexFromColor(color);
       commit(state, "Colour of " + what, next, colorKey);
     });
 }
 
 void lineStyleWidgets(Ui& ui, AppState& state, LineType type, bool hidden) {
-  const LineTypeSettings& settings = state.history.current().lineType(type);
+  const LineTypeSettings& settings = state.document.scene().lineType(type);
   const LineStyle& style = hidden ? settings.hidden : settings.visible;
   const std::string what = toString(type) + (hidden ? " hidden" : "");
   colourSwatch(ui, state, type, hidden, hidden ? "hidden colour" : "colour");
@@ -96,8 +96,8 @@ void lineStyleWidgets(Ui& ui, AppState& state, LineType type, bool hidden) {
   const bool changed = ImGui::DragFloat(hidden ? "hidden width" : "width", &width, 0.05f, 0.0f, 20.0f, "%.2f px");
   const std::string key = gestureKey(ui, what + " width");
   if (changed)
-    guard(state, [&] {
-      Scene next = state.history.current();
+    guard(state.feedback, [&] {
+      Scene next = state.document.scene();
       (hidden ? next.lineType(type).hidden : next.lineType(type).visible).width = width;
       commit(state, "Width of " + what, next, key);
     });
@@ -107,16 +107,16 @@ void lineStyleWidgets(Ui& ui, AppState& state, LineType type, bool hidden) {
 // toggle, the visible pieces and a button for the type's other settings.
 void lineTypeRow(Ui& ui, AppState& state, LineType type) {
   const int index = int(type);
-  const LineTypeSettings& settings = state.history.current().lineType(type);
+  const LineTypeSettings& settings = state.document.scene().lineType(type);
   ImGui::PushID(index);
   ImGui::TableNextRow();
   ImGui::TableNextColumn();
   colourSwatch(ui, state, type, false);
   ImGui::TableNextColumn();
   bool on = settings.enabled;
-  if (ImGui::Checkbox(toString(type).c_str(), &on)) guard(state, [&] { setLineEnabled(state, type, on); });
+  if (ImGui::Checkbox(toString(type).c_str(), &on)) guard(state.feedback, [&] { setLineEnabled(state, type, on); });
   ImGui::TableNextColumn();
-  if (const LineTypeStats* s = statsOf(state, type)) {
+  if (const LineTypeStats* s = statsOf(state.view, type)) {
     ImGui::TextDisabled("%zu", s->visiblePieces);
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("%zu polylines of %zu candidates; %zu visible and %zu hidden pieces; threshold %.4g",
@@ -130,7 +130,7 @@ void lineTypeRow(Ui& ui, AppState& state, LineType type) {
     ImGui::TextUnformatted(toString(type).c_str());
     ImGui::Separator();
     lineStyleWidgets(ui, state, type, false);
-    if (state.history.current().output.hiddenLines) lineStyleWidgets(ui, state, type, true);
+    if (state.document.scene().output.hiddenLines) lineStyleWidgets(ui, state, type, true);
 
     // Threshold as text: an absolute strength "0.3" or a percentile "p60" (strength.h).
     std::string& text = ui.thresholdText[index];
@@ -141,13 +141,13 @@ void lineTypeRow(Ui& ui, AppState& state, LineType type) {
     if (ImGui::IsItemActive()) ui.editingThreshold = index;
     if (ImGui::IsItemDeactivated()) {
       ui.editingThreshold = -1;
-      if (text != toString(settings.threshold)) guard(state, [&] { setThreshold(state, type, text); });
+      if (text != toString(settings.threshold)) guard(state.feedback, [&] { setThreshold(state, type, text); });
     }
 
     bool fade = settings.fadeByStrength;
     if (ImGui::Checkbox("fade by strength", &fade))
-      guard(state, [&] {
-        Scene next = state.history.current();
+      guard(state.feedback, [&] {
+        Scene next = state.document.scene();
         next.lineType(type).fadeByStrength = fade;
         commit(state, std::string(fade ? "Fade " : "Unfade ") + toString(type), next);
       });
@@ -162,11 +162,12 @@ void lineTypeRow(Ui& ui, AppState& state, LineType type) {
                                             1e6f, "%.5g");
       const std::string key = gestureKey(ui, toString(type) + " trim");
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (default %g)", trimMeaning(type), defaultTrim(type));
-      if (changed) guard(state, [&] { setTrim(state, type, trim, key); });
+      if (changed) guard(state.feedback, [&] { setTrim(state, type, trim, key); });
     }
     if (type == LineType::Contour) {
       bool onCreases = settings.onCreases;
-      if (ImGui::Checkbox("on creases", &onCreases)) guard(state, [&] { setContoursOnCreases(state, onCreases); });
+      if (ImGui::Checkbox("on creases", &onCreases))
+        guard(state.feedback, [&] { setContoursOnCreases(state, onCreases); });
       if (ImGui::IsItemHovered())
         ImGui::SetTooltip("also draw the creases seen edge-on (one face toward the viewer, one away): the outline "
                           "where the surface folds sharply, which the vertex normals average away");
@@ -181,8 +182,8 @@ void lineTypeRow(Ui& ui, AppState& state, LineType type) {
       if (ImGui::IsItemDeactivated()) {
         ui.editingLevels = -1;
         if (levels != levelsText(settings.levels))
-          guard(state, [&] {
-            Scene next = state.history.current();
+          guard(state.feedback, [&] {
+            Scene next = state.document.scene();
             next.lineType(type).levels = parseLevels(levels);
             commit(state, "Isophote levels", next);
           });
@@ -205,7 +206,7 @@ void drawSidePanel(Ui& ui, AppState& state, double x, double y, double width, do
   layout.panelTop = y;
   layout.panelHeight = ImGui::GetWindowHeight();
   layout.sections.clear();
-  if (!state.hasDocument) {
+  if (!state.document.open) {
     ImGui::TextWrapped("No model open. Open a mesh or scene with File > Open (Ctrl+O), or drop a file on the window.");
     ImGui::End();
     return;
@@ -214,7 +215,8 @@ void drawSidePanel(Ui& ui, AppState& state, double x, double y, double width, do
   // taller than the window (docs/gui.md); the layout records where each
   // header is, so a script can check that every one can be scrolled to.
   using Section = void (*)(Ui&, AppState&);
-  const std::pair<const char*, Section> sections[] = {{"Tools", drawToolsSection},
+  const auto tools = [](Ui&, AppState& s) { drawToolsSection(s.document, s.view, s.tools, s.feedback); };
+  const std::pair<const char*, Section> sections[] = {{"Tools", tools},
                                                       {"Lines", drawLinesSection},
                                                       {"Lights", drawLightsSection},
                                                       {"Shading, geometry, export", drawSceneSection}};
@@ -232,8 +234,8 @@ void drawSidePanel(Ui& ui, AppState& state, double x, double y, double width, do
   ImGui::End();
 }
 
-void drawToolsSection(Ui& /*ui*/, AppState& state) {
-  int tool = int(state.tool);
+void drawToolsSection(const Document& document, ViewState& view, Tools& tools, Feedback& feedback) {
+  int tool = int(tools.tool);
   ImGui::RadioButton("orbit (O)", &tool, int(Tool::Orbit));
   ImGui::SameLine(130);
   ImGui::RadioButton("brush (B)", &tool, int(Tool::Brush));
@@ -241,51 +243,51 @@ void drawToolsSection(Ui& /*ui*/, AppState& state) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("click the model: an optimised light for the disc around the point");
   ImGui::SameLine(130);
   ImGui::RadioButton("erase (E)", &tool, int(Tool::Erase));
-  state.tool = Tool(tool);
-  if (state.tool == Tool::Brush || state.tool == Tool::Erase) {
-    float r = float(state.brushRadiusPixels);
+  tools.tool = Tool(tool);
+  if (tools.tool == Tool::Brush || tools.tool == Tool::Erase) {
+    float r = float(tools.brushRadiusPixels);
     ImGui::SetNextItemWidth(160);
-    if (ImGui::SliderFloat("brush radius", &r, 1, 200, "%.0f px")) state.brushRadiusPixels = r;
+    if (ImGui::SliderFloat("brush radius", &r, 1, 200, "%.0f px")) tools.brushRadiusPixels = r;
   }
-  if (state.tool == Tool::Light) {
-    float r = float(lightDiscRadius(state));
-    const float b = float(boundingRadius(state));
+  if (tools.tool == Tool::Light) {
+    float r = float(lightDiscRadius(document, tools));
+    const float b = float(boundingRadius(document));
     ImGui::SetNextItemWidth(110);
     if (ImGui::DragFloat("disc radius (model units)", &r, b * 0.002f, b * 0.001f, b, "%.4g"))
-      state.lightRadiusModel = r;
+      tools.lightRadiusModel = r;
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("geodesic radius of the region a click lights, in model units (bounding radius %.4g)", b);
   }
-  ImGui::Text("selection: %zu vertices", state.selection.size());
-  ImGui::BeginDisabled(state.selection.empty());
-  if (ImGui::Button("grow ring")) guard(state, [&] { growSelection(state, 1); });
+  ImGui::Text("selection: %zu vertices", tools.selection.size());
+  ImGui::BeginDisabled(tools.selection.empty());
+  if (ImGui::Button("grow ring")) guard(feedback, [&] { growSelection(document, tools, feedback, 1); });
   ImGui::SameLine();
-  if (ImGui::Button("shrink ring")) guard(state, [&] { growSelection(state, -1); });
+  if (ImGui::Button("shrink ring")) guard(feedback, [&] { growSelection(document, tools, feedback, -1); });
   ImGui::SameLine();
-  if (ImGui::Button("clear")) clearSelection(state);
+  if (ImGui::Button("clear")) clearSelection(tools);
   ImGui::EndDisabled();
 
   ImGui::Separator();
-  int projection = int(state.view.projection);
+  int projection = int(view.camera.projection);
   bool projectionChanged = ImGui::RadioButton("persp.", &projection, int(Camera::Projection::Perspective));
   ImGui::SameLine();
   projectionChanged |= ImGui::RadioButton("ortho (P)", &projection, int(Camera::Projection::Orthographic));
-  if (projectionChanged) setProjection(state, Camera::Projection(projection));
+  if (projectionChanged) setProjection(document, view, Camera::Projection(projection));
   ImGui::SameLine();
-  if (ImGui::SmallButton("reset (R)")) resetView(state);
-  if (state.view.projection == Camera::Projection::Perspective) {
-    float fov = float(state.view.fovYDegrees);
+  if (ImGui::SmallButton("reset (R)")) resetView(view);
+  if (view.camera.projection == Camera::Projection::Perspective) {
+    float fov = float(view.camera.fovYDegrees);
     ImGui::SetNextItemWidth(160);
     if (ImGui::SliderFloat("field of view", &fov, 5, 120, "%.1f\u00b0")) {
-      SceneCamera c = state.view;
+      SceneCamera c = view.camera;
       c.fovYDegrees = fov;
-      setView(state, c);
+      setView(view, c);
     }
   }
-  ImGui::Checkbox("pale shading when unshaded", &state.ghostShading);
+  ImGui::Checkbox("pale shading when unshaded", &view.ghostShading);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("view only: the drawing has no shading, the model is shown pale so it can be seen and painted");
-  if (ImGui::Checkbox("light markers and regions", &state.showGizmos)) ++state.regionRevision;
+  if (ImGui::Checkbox("light markers and regions", &view.showGizmos)) ++view.regionRevision;
 }
 
 void drawLinesSection(Ui& ui, AppState& state) {
@@ -297,8 +299,9 @@ void drawLinesSection(Ui& ui, AppState& state) {
     for (LineType type : sceneLineTypes()) lineTypeRow(ui, state, type);
     ImGui::EndTable();
   }
-  bool hidden = state.history.current().output.hiddenLines;
-  if (ImGui::Checkbox("hidden lines (dashed, below)", &hidden)) guard(state, [&] { setHiddenLines(state, hidden); });
+  bool hidden = state.document.scene().output.hiddenLines;
+  if (ImGui::Checkbox("hidden lines (dashed, below)", &hidden))
+    guard(state.feedback, [&] { setHiddenLines(state, hidden); });
 }
 
 }  // namespace photic::gui

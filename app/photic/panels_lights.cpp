@@ -17,24 +17,24 @@ const char* kTypes[] = {"spot", "point", "directional"};
 // One undoable edit of light `index`.
 template <class F>
 void editLight(AppState& state, int index, const std::string& name, const std::string& key, F change) {
-  guard(state, [&] {
-    Scene next = state.history.current();
+  guard(state.feedback, [&] {
+    Scene next = state.document.scene();
     change(next.lights.auxiliary.at(index));
     commit(state, name, next, key);
   });
 }
 
 // The half-angle an automatic spot cut-off resolves to (prepareLights), cached per scene revision.
-double resolvedCutoff(Ui& ui, const AppState& state, int index) {
+double resolvedCutoff(Ui& ui, const Document& document, const ViewState& view, int index) {
   auto& cache = ui.resolvedCutoff;
-  if (cache.revision == state.revision && cache.light == index) return cache.degrees;
-  cache = {state.revision, index, 0};
+  if (cache.revision == view.revision && cache.light == index) return cache.degrees;
+  cache = {view.revision, index, 0};
   try {
     SceneLights one;
-    one.auxiliary.push_back(state.history.current().lights.auxiliary.at(index));
-    const LoadedMesh& mesh = state.session->mesh();
+    one.auxiliary.push_back(document.scene().lights.auxiliary.at(index));
+    const LoadedMesh& mesh = document.session->mesh();
     const LightRig rig = resolveLights(one, mesh.mesh, mesh.transform);
-    cache.degrees = prepareLights(state.session->geometry(), rig).rig.auxiliary.at(0).cutoffDegrees;
+    cache.degrees = prepareLights(document.session->geometry(), rig).rig.auxiliary.at(0).cutoffDegrees;
   } catch (const std::exception&) {
     // A region that fits no vertex: the render reports it; 0 shows here.
   }
@@ -47,7 +47,7 @@ bool dragDouble(const char* label, double* v, float speed, double lo, double hi,
 }
 
 void lightDetails(Ui& ui, AppState& state, int index) {
-  const SceneLight light = state.history.current().lights.auxiliary[index];  // a copy: edits below replace the scene
+  const SceneLight light = state.document.scene().lights.auxiliary[index];  // a copy: edits below replace the scene
   const std::string id = "light " + std::to_string(index);
   const std::string label = light.name.empty() ? "light " + std::to_string(index + 1) : light.name;
 
@@ -69,9 +69,9 @@ void lightDetails(Ui& ui, AppState& state, int index) {
       l.type = AuxiliaryLight::Type(type);
       // A directional light needs a direction: toward the region from where the light was.
       if (l.type == AuxiliaryLight::Type::Directional && squaredNorm(l.direction) == 0) {
-        for (const auto& m : lightMarkers(state))
+        for (const auto& m : lightMarkers(state.document))
           if (m.index == index)
-            l.direction = normalized(m.centroid - state.session->mesh().transform.toNormalized(l.position));
+            l.direction = normalized(m.centroid - state.document.session->mesh().transform.toNormalized(l.position));
         if (squaredNorm(l.direction) == 0) l.direction = {0, 0, -1};
       }
     });
@@ -100,12 +100,12 @@ void lightDetails(Ui& ui, AppState& state, int index) {
     bool automatic = light.cutoffDegrees <= 0;
     if (ImGui::Checkbox("automatic cut-off", &automatic))
       editLight(state, index, "Cut-off of " + label, "", [&](SceneLight& l) {
-        l.cutoffDegrees = automatic ? 0 : std::max(1.0, resolvedCutoff(ui, state, index));
+        l.cutoffDegrees = automatic ? 0 : std::max(1.0, resolvedCutoff(ui, state.document, state.view, index));
       });
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("the spot's half-angle just covers its region");
     if (automatic) {
       ImGui::SameLine();
-      ImGui::TextDisabled("%.1f\u00b0", resolvedCutoff(ui, state, index));
+      ImGui::TextDisabled("%.1f\u00b0", resolvedCutoff(ui, state.document, state.view, index));
     } else {
       double cutoff = light.cutoffDegrees;
       changed = dragDouble("cut-off (half-angle)", &cutoff, 0.2f, 0.1, 179.0, "%.1f\u00b0");
@@ -113,7 +113,7 @@ void lightDetails(Ui& ui, AppState& state, int index) {
       if (changed) editLight(state, index, "Cut-off of " + label, key, [&](SceneLight& l) { l.cutoffDegrees = cutoff; });
     }
   }
-  const double speed = 0.005 * boundingRadius(state);
+  const double speed = 0.005 * boundingRadius(state.document);
   if (light.type != AuxiliaryLight::Type::Directional) {
     double p[3] = {light.position.x, light.position.y, light.position.z};
     ImGui::SetNextItemWidth(170);
@@ -132,33 +132,33 @@ void lightDetails(Ui& ui, AppState& state, int index) {
     ImGui::TextDisabled("region: %zu vertices", v->size());
   else
     ImGui::TextDisabled("region: sphere of radius %.4g", std::get<SphereRegion>(light.region).radius);
-  if (ImGui::Button("delete (Del)")) guard(state, [&] { deleteLight(state, index); });
+  if (ImGui::Button("delete (Del)")) guard(state.feedback, [&] { deleteLight(state, index); });
 }
 
-void addLightWidgets(AppState& state) {
-  int type = int(state.newLightType);
+void addLightWidgets(const Document& document, Tools& tools, Feedback& feedback) {
+  int type = int(tools.newLightType);
   ImGui::SetNextItemWidth(110);
   ImGui::Combo("new light type", &type, kTypes, 3);
-  state.newLightType = AuxiliaryLight::Type(type);
-  int goal = int(state.newLightGoal);
+  tools.newLightType = AuxiliaryLight::Type(type);
+  int goal = int(tools.newLightGoal);
   ImGui::RadioButton("add detail", &goal, int(LightGoal::AddDetail));
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("maximise the region's contrast: more lines");
   ImGui::SameLine();
   ImGui::RadioButton("remove lines", &goal, int(LightGoal::RemoveLines));
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("minimise the region's contrast: fewer lines");
-  state.newLightGoal = LightGoal(goal);
+  tools.newLightGoal = LightGoal(goal);
 
-  if (state.lightTool.running()) {
-    ImGui::ProgressBar(float(state.lightTool.progress()), ImVec2(160, 0), "optimising ...");
+  if (tools.lightTool.running()) {
+    ImGui::ProgressBar(float(tools.lightTool.progress()), ImVec2(160, 0), "optimising ...");
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) state.lightTool.cancel();
+    if (ImGui::Button("Cancel")) tools.lightTool.cancel();
     return;
   }
-  ImGui::BeginDisabled(state.selection.empty());
-  const std::string label = "Add light for selection (" + std::to_string(state.selection.size()) + " vertices)";
-  if (ImGui::Button(label.c_str())) guard(state, [&] { addLightForSelection(state); });
+  ImGui::BeginDisabled(tools.selection.empty());
+  const std::string label = "Add light for selection (" + std::to_string(tools.selection.size()) + " vertices)";
+  if (ImGui::Button(label.c_str())) guard(feedback, [&] { addLightForSelection(document, tools); });
   ImGui::EndDisabled();
-  if (state.selection.empty()) {
+  if (tools.selection.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
     ImGui::TextWrapped("paint a region (B), or click the model with the light tool (L)");
     ImGui::PopStyleColor();
@@ -168,7 +168,7 @@ void addLightWidgets(AppState& state) {
 }  // namespace
 
 void drawLightsSection(Ui& ui, AppState& state) {
-  const auto& lights = state.history.current().lights.auxiliary;
+  const auto& lights = state.document.scene().lights.auxiliary;
   if (lights.empty()) ImGui::TextDisabled("no auxiliary lights");
   for (std::size_t i = 0; i < lights.size(); ++i) {
     ImGui::PushID(int(i));
@@ -178,21 +178,21 @@ void drawLightsSection(Ui& ui, AppState& state) {
     ImGui::SameLine();
     const std::string label = (lights[i].name.empty() ? "light " + std::to_string(i + 1) : lights[i].name) + " (" +
                               toString(lights[i].type) + (lights[i].enabled ? "" : ", off") + ")";
-    if (ImGui::Selectable(label.c_str(), state.selectedLight == int(i))) {
-      state.selectedLight = state.selectedLight == int(i) ? -1 : int(i);
-      ++state.regionRevision;
-    }
+    const int selected = state.tools.selectedLight;
+    if (ImGui::Selectable(label.c_str(), selected == int(i)))
+      selectLight(state.tools, selected == int(i) ? -1 : int(i));
     ImGui::PopID();
   }
-  if (state.selectedLight >= 0 && state.selectedLight < int(lights.size())) {
+  const int selected = state.tools.selectedLight;
+  if (selected >= 0 && selected < int(lights.size())) {
     ImGui::PushID("details");
     ImGui::Indent();
-    lightDetails(ui, state, state.selectedLight);
+    lightDetails(ui, state, selected);
     ImGui::Unindent();
     ImGui::PopID();
   }
   ImGui::Separator();
-  addLightWidgets(state);
+  addLightWidgets(state.document, state.tools, state.feedback);
 }
 
 }  // namespace photic::gui

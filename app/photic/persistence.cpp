@@ -92,23 +92,23 @@ std::string recoverySource() {
   return text;
 }
 
-bool autosave(AppState& state, double intervalSeconds, bool force) {
+bool autosave(Document& document, const ViewState& view, Feedback& feedback, double intervalSeconds, bool force) {
   using Clock = std::chrono::steady_clock;
   const auto now = Clock::now();
-  if (!dirty(state) || (!force && state.autosavedRevision == state.revision)) return false;
-  if (!state.lastAutosave) state.lastAutosave = now;  // the interval counts from the first unsaved change
-  if (!force && std::chrono::duration<double>(now - *state.lastAutosave).count() < intervalSeconds) return false;
+  if (!dirty(document, view) || (!force && document.autosavedRevision == view.revision)) return false;
+  if (!document.lastAutosave) document.lastAutosave = now;  // the interval counts from the first unsaved change
+  if (!force && std::chrono::duration<double>(now - *document.lastAutosave).count() < intervalSeconds) return false;
   try {
     ensureParent(recoveryPath());
-    saveScene(currentScene(state), recoveryPath());
-    const std::string source = state.documentPath.empty() ? state.openedPath : state.documentPath;
+    saveScene(currentScene(document, view), recoveryPath());
+    const std::string source = document.scenePath.empty() ? document.openedPath : document.scenePath;
     std::error_code ec;
     writeFileAtomically(recoverySourcePath().string(), fs::absolute(source, ec).string() + "\n");
   } catch (const std::exception& e) {
-    reportError(state, std::string("autosave failed: ") + e.what());
+    reportError(feedback, std::string("autosave failed: ") + e.what());
   }
-  state.lastAutosave = now;
-  state.autosavedRevision = state.revision;
+  document.lastAutosave = now;
+  document.autosavedRevision = view.revision;
   return true;
 }
 
@@ -125,7 +125,7 @@ void restoreRecovery(AppState& state) {
   else
     openDocument(state, recovered.mesh.path);
   commit(state, "Restore unsaved work", recovered);
-  setView(state, recovered.camera);
+  setView(state.view, recovered.camera);
 }
 
 }  // namespace photic::gui

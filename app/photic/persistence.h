@@ -8,6 +8,9 @@
 namespace photic::gui {
 
 struct AppState;
+struct Document;
+struct ViewState;
+struct Feedback;
 
 // $XDG_CONFIG_HOME/photic/recent.txt, or ~/.config/photic/recent.txt.
 std::string recentFilePath();
@@ -28,10 +31,11 @@ std::string recoverySource();
 // Writes the recovery file when the document is dirty, has changed since the
 // last autosave and `intervalSeconds` have passed (force: now, if dirty).
 // Returns whether it wrote. Errors become a banner.
-bool autosave(AppState& state, double intervalSeconds, bool force = false);
+bool autosave(Document& document, const ViewState& view, Feedback& feedback, double intervalSeconds,
+              bool force = false);
 // Restores the recovery file as an unsaved edit of the document it came from
 // (or of its mesh), so saving, undo and the close prompt work as usual.
-// Throws like openDocument.
+// Throws like openDocument, which it calls: it takes the whole state.
 void restoreRecovery(AppState& state);
 
 }  // namespace photic::gui

@@ -59,7 +59,7 @@ void ScriptRunner::fail(const std::string& message) const {
   throw ScriptError(path_ + ":" + std::to_string(lineNumber_) + ": " + one);
 }
 
-Vec2 ScriptRunner::pixel(const AppState& state, const std::string& x, const std::string& y) const {
+Vec2 ScriptRunner::pixel(Viewport viewport, const std::string& x, const std::string& y) const {
   auto coordinate = [&](const std::string& s, int extent) {
     const bool percent = !s.empty() && s.back() == '%';
     std::size_t used = 0;
@@ -71,7 +71,7 @@ Vec2 ScriptRunner::pixel(const AppState& state, const std::string& x, const std:
     }
     return percent ? v / 100 * extent : v;
   };
-  return {coordinate(x, state.viewport.width), coordinate(y, state.viewport.height)};
+  return {coordinate(x, viewport.width), coordinate(y, viewport.height)};
 }
 
 void ScriptRunner::waitForLight(bool quietly) {
@@ -80,13 +80,14 @@ void ScriptRunner::waitForLight(bool quietly) {
 }
 
 void ScriptRunner::step(Ui& ui, AppState& state) {
-  errorsBefore_ = state.errorCount;
+  const Feedback& feedback = state.feedback;
+  errorsBefore_ = feedback.errorCount;
   if (waiting_) {
     pollLightTool(state);
-    if (state.lightRunsFinished > lightRunsBefore_) {
+    if (feedback.lightRunsFinished > lightRunsBefore_) {
       waiting_ = false;
-      if (!state.lastLightError.empty() && !waitQuietly_) fail("add light: " + state.lastLightError);
-    } else if (!state.lightTool.pending()) {
+      if (!feedback.lastLightError.empty() && !waitQuietly_) fail("add light: " + feedback.lastLightError);
+    } else if (!state.tools.lightTool.pending()) {
       fail("add light: the optimisation stopped before it finished");
     }
   } else if (!actions_.empty()) {
@@ -111,9 +112,9 @@ void ScriptRunner::step(Ui& ui, AppState& state) {
     }
   }
   // What the window would show as an error banner fails the script.
-  if (state.errorCount > errorsBefore_) {
+  if (feedback.errorCount > errorsBefore_) {
     std::string last = "error";
-    for (auto it = state.banners.rbegin(); it != state.banners.rend(); ++it)
+    for (auto it = feedback.banners.rbegin(); it != feedback.banners.rend(); ++it)
       if (it->error) {
         last = it->text;
         break;
@@ -123,6 +124,10 @@ void ScriptRunner::step(Ui& ui, AppState& state) {
 }
 
 void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
+  Document& document = s.document;
+  ViewState& view = s.view;
+  Tools& tools = s.tools;
+  Feedback& feedback = s.feedback;
   const auto& w = line.words;
   const std::string& c = w[0];
   auto need = [&](std::size_t n, const char* usage) {
@@ -151,7 +156,7 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
   };
   auto lightIndex = [&](const std::string& text) {
     const int n = integer(text);
-    const int count = static_cast<int>(s.history.current().lights.auxiliary.size());
+    const int count = static_cast<int>(document.scene().lights.auxiliary.size());
     if (n < 1 || n > count) fail("no light " + text + " (lights are numbered 1.." + std::to_string(count) + ")");
     return n - 1;
   };
@@ -171,17 +176,17 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
     // An exception becomes the banner the window would show.
     if (w.size() < 2) fail("usage: expect-error COMMAND ...");
     const Line inner{line.number, std::vector<std::string>(w.begin() + 1, w.end())};
-    const std::uint64_t errors = s.errorCount;
+    const std::uint64_t errors = feedback.errorCount;
     bool failed = false;
     try {
       run(ui, s, inner);
     } catch (const std::exception& e) {
       failed = true;
-      if (s.errorCount == errors) reportError(s, e.what());
+      if (feedback.errorCount == errors) reportError(feedback, e.what());
     }
-    if (!failed && s.errorCount == errors) fail("expected '" + rest(w) + "' to fail, it succeeded");
+    if (!failed && feedback.errorCount == errors) fail("expected '" + rest(w) + "' to fail, it succeeded");
     // The banner stays, as the window shows it (a screenshot can check it).
-    errorsBefore_ = s.errorCount;
+    errorsBefore_ = feedback.errorCount;
   } else if (c == "open" || c == "load") {
     if (w.size() < 2) fail(c == "open" ? "usage: open MESH|SCENE" : "usage: load SCENE.json");
     requestOpen(ui, s, rest(w));
@@ -213,114 +218,116 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
     setExportSize(s, integer(w[1].substr(0, x)), integer(w[1].substr(x + 1)));
   } else if (c == "view") {
     need(2, "view AZIMUTH ELEVATION");
-    setOrbitView(s, number(w[1]), number(w[2]));
+    setOrbitView(view, number(w[1]), number(w[2]));
   } else if (c == "reset-view") {
-    resetView(s);
+    resetView(view);
   } else if (c == "projection") {
     need(1, "projection perspective|orthographic");
     if (w[1] != "perspective" && w[1] != "orthographic") fail("usage: projection perspective|orthographic");
-    setProjection(s, w[1] == "perspective" ? Camera::Projection::Perspective : Camera::Projection::Orthographic);
+    setProjection(document, view,
+                  w[1] == "perspective" ? Camera::Projection::Perspective : Camera::Projection::Orthographic);
   } else if (c == "zoom") {
     need(1, "zoom TICKS");
-    pointerWheel(ui, s, number(w[1]));
+    pointerWheel(document, view, number(w[1]));
   } else if (c == "orbit-drag" || c == "pan-drag" || c == "drag") {
     need(4, "orbit-drag|pan-drag|drag X0 Y0 X1 Y1");
     const Button b = c == "orbit-drag" ? Button::Right : c == "pan-drag" ? Button::Middle : Button::Left;
-    drag(b, pixel(s, w[1], w[2]), pixel(s, w[3], w[4]));
+    drag(b, pixel(view.viewport, w[1], w[2]), pixel(view.viewport, w[3], w[4]));
   } else if (c == "click") {
     need(2, "click X Y");
-    const Vec2 p = pixel(s, w[1], w[2]);
-    lightRunsBefore_ = s.lightRunsFinished;
-    const bool onMarker = s.showGizmos && markerAt(s, lightMarkers(s), p, kMarkerPickPixels) >= 0;
+    const Vec2 p = pixel(view.viewport, w[1], w[2]);
+    lightRunsBefore_ = feedback.lightRunsFinished;
+    const bool onMarker =
+        view.showGizmos && markerAt(document, view, lightMarkers(document), p, kMarkerPickPixels) >= 0;
     pointerPress(ui, s, Button::Left, p, false);
     pointerRelease(ui, s, Button::Left, p);
     // With the light tool, a click off the markers must start an optimisation.
-    if (s.tool == Tool::Light && !onMarker) {
-      if (!s.lightTool.pending()) fail("light tool: no surface under " + w[1] + " " + w[2]);
+    if (tools.tool == Tool::Light && !onMarker) {
+      if (!tools.lightTool.pending()) fail("light tool: no surface under " + w[1] + " " + w[2]);
       waitForLight(false);
     }
   } else if (c == "tool") {
     need(1, "tool orbit|brush|erase|light");
-    const Tool tools[] = {Tool::Orbit, Tool::Brush, Tool::Erase, Tool::Light};
+    const Tool all[] = {Tool::Orbit, Tool::Brush, Tool::Erase, Tool::Light};
     bool found = false;
-    for (Tool t : tools)
-      if (w[1] == toolName(t)) s.tool = t, found = true;
+    for (Tool t : all)
+      if (w[1] == toolName(t)) tools.tool = t, found = true;
     if (!found) fail("unknown tool '" + w[1] + "' (expected orbit, brush, erase or light)");
   } else if (c == "brush-radius") {
     need(1, "brush-radius PIXELS");
-    s.brushRadiusPixels = number(w[1]);
+    tools.brushRadiusPixels = number(w[1]);
   } else if (c == "light-radius") {
     need(1, "light-radius MODEL_UNITS");
-    s.lightRadiusModel = number(w[1]);
+    tools.lightRadiusModel = number(w[1]);
   } else if (c == "paint" || c == "erase") {
     need(2, "paint|erase X Y");
-    brushAt(s, pixel(s, w[1], w[2]), c == "erase");
+    brushAt(document, view, tools, pixel(view.viewport, w[1], w[2]), c == "erase");
   } else if (c == "grow" || c == "shrink") {
     need(1, "grow|shrink RINGS");
-    growSelection(s, c == "grow" ? integer(w[1]) : -integer(w[1]));
+    growSelection(document, tools, feedback, c == "grow" ? integer(w[1]) : -integer(w[1]));
   } else if (c == "clear-selection") {
-    clearSelection(s);
+    clearSelection(tools);
   } else if (c == "add-light") {
     need(2, "add-light spot|point|directional add-detail|remove-lines");
-    s.newLightType = auxiliaryLightTypeFromString(w[1]);
-    s.newLightGoal = lightGoalFromString(w[2]);
-    lightRunsBefore_ = s.lightRunsFinished;
-    addLightForSelection(s);
+    tools.newLightType = auxiliaryLightTypeFromString(w[1]);
+    tools.newLightGoal = lightGoalFromString(w[2]);
+    lightRunsBefore_ = feedback.lightRunsFinished;
+    addLightForSelection(document, tools);
     waitForLight(false);
   } else if (c == "start-light") {
     // As add-light, without waiting: the frames go on while it runs.
     need(2, "start-light spot|point|directional add-detail|remove-lines");
-    s.newLightType = auxiliaryLightTypeFromString(w[1]);
-    s.newLightGoal = lightGoalFromString(w[2]);
-    lightRunsBefore_ = s.lightRunsFinished;
-    addLightForSelection(s);
+    tools.newLightType = auxiliaryLightTypeFromString(w[1]);
+    tools.newLightGoal = lightGoalFromString(w[2]);
+    lightRunsBefore_ = feedback.lightRunsFinished;
+    addLightForSelection(document, tools);
   } else if (c == "cancel-light") {
-    s.lightTool.cancel();
+    tools.lightTool.cancel();
   } else if (c == "wait-light") {
     // Waits for a started optimisation; a cancelled one is not an error here.
-    if (s.lightTool.pending()) waitForLight(true);
+    if (tools.lightTool.pending()) waitForLight(true);
   } else if (c == "select-light") {
     need(1, "select-light N");
-    s.selectedLight = lightIndex(w[1]);
-    ++s.regionRevision;
+    selectLight(tools, lightIndex(w[1]));
   } else if (c == "delete-light") {
     need(1, "delete-light N");
     deleteLight(s, lightIndex(w[1]));
   } else if (c == "drag-light") {
     need(3, "drag-light N X Y");
     const int index = lightIndex(w[1]);
-    const Camera camera = workingCamera(s);
-    const Projector projector(camera, s.viewport.width, s.viewport.height);
+    const Camera camera = workingCamera(document, view);
+    const Projector projector(camera, view.viewport.width, view.viewport.height);
     std::optional<Vec2> from;
-    for (const auto& m : lightMarkers(s)) {
+    for (const auto& m : lightMarkers(document)) {
       Vec2 at;
       bool edge = false;
       if (m.index == index && markerPixel(projector, m, at, edge)) from = at;  // where it is drawn
     }
     if (!from) fail("light " + w[1] + " has no marker to drag");
-    drag(Button::Left, *from, pixel(s, w[2], w[3]));
+    drag(Button::Left, *from, pixel(view.viewport, w[2], w[3]));
   } else if (c == "undo") {
     undo(s);
   } else if (c == "redo") {
     redo(s);
   } else if (c == "save") {
     if (w.size() < 2) fail("usage: save SCENE.json");
-    saveDocument(s, rest(w));
+    saveDocument(document, view, rest(w));
   } else if (c == "export") {
     if (w.size() < 2) fail("usage: export PATH.png|PATH.svg");
-    exportDrawing(s, rest(w));
+    exportDrawing(document, view, rest(w));
   } else if (c == "autosave") {
-    if (!autosave(s, 0, true)) fail("autosave: the scene has no unsaved changes");
+    if (!autosave(document, view, feedback, 0, true)) fail("autosave: the scene has no unsaved changes");
   } else if (c == "expect-lights") {
     need(1, "expect-lights N");
-    const auto n = s.history.current().lights.auxiliary.size();
+    const auto n = document.scene().lights.auxiliary.size();
     if (int(n) != integer(w[1])) fail("expected " + w[1] + " lights, the scene has " + std::to_string(n));
   } else if (c == "expect-dirty") {
     need(1, "expect-dirty yes|no");
-    if (dirty(s) != onOff(w[1])) fail(std::string("expected the scene to be ") + (dirty(s) ? "saved" : "unsaved"));
+    const bool isDirty = dirty(document, view);
+    if (isDirty != onOff(w[1])) fail(std::string("expected the scene to be ") + (isDirty ? "saved" : "unsaved"));
   } else if (c == "expect-selection") {
     need(1, "expect-selection none|some|N");
-    const auto n = s.selection.size();
+    const auto n = tools.selection.size();
     const bool ok = w[1] == "none" ? n == 0 : w[1] == "some" ? n > 0 : int(n) == integer(w[1]);
     if (!ok) fail("expected selection " + w[1] + ", it holds " + std::to_string(n) + " vertices");
   } else if (c == "expect-recovery") {
@@ -335,7 +342,7 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
     need(1, "show help|open|save|export|unsaved|recovery|line-settings TYPE");
     if (w[1] == "help") ui.showHelp = true;
     else if (w[1] == "open") showOpenDialog(ui, s);
-    else if (w[1] == "save") saveOrAsk(ui, s, true);
+    else if (w[1] == "save") saveOrAsk(ui, document, view, feedback, true);
     else if (w[1] == "export") showExportDialog(ui, s);
     else if (w[1] == "unsaved") ui.askUnsaved = true;
     else if (w[1] == "recovery") ui.askRecovery = true;
@@ -353,7 +360,7 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
     need(0, "expect-layout");
     actions_.push_back([this, &ui, &s] {
       std::string all;
-      for (const auto& p : layoutProblems(ui, s)) all += (all.empty() ? "" : "; ") + p;
+      for (const auto& p : layoutProblems(ui, s.view.viewport)) all += (all.empty() ? "" : "; ") + p;
       if (!all.empty()) fail("layout: " + all);
     });
   } else if (c == "expect-marker") {
@@ -385,15 +392,15 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
     for (int i = 1; i <= frames; ++i)
       actions_.push_back([this, &s, step] {
         double az = 0, el = 0;
-        if (const auto* o = std::get_if<OrbitView>(&s.view.view)) {
+        if (const auto* o = std::get_if<OrbitView>(&s.view.camera.view)) {
           az = o->azimuthDegrees;
           el = o->elevationDegrees;
         } else {
-          const Vec3 e = normalized(workingCamera(s).eye);
+          const Vec3 e = normalized(workingCamera(s.document, s.view).eye);
           az = std::atan2(e.x, e.z) * 180 / 3.14159265358979323846;
           el = std::asin(std::clamp(e.y, -1.0, 1.0)) * 180 / 3.14159265358979323846;
         }
-        setOrbitView(s, az + step, el);
+        setOrbitView(s.view, az + step, el);
         stats.measuring = true;
       });
   } else {

@@ -46,7 +46,7 @@ class ScriptRunner {
   };
   void run(Ui& ui, AppState& state, const Line& line);
   [[noreturn]] void fail(const std::string& message) const;
-  Vec2 pixel(const AppState& state, const std::string& x, const std::string& y) const;
+  Vec2 pixel(Viewport viewport, const std::string& x, const std::string& y) const;
   void waitForLight(bool quietly);
 
   std::string path_;

@@ -1,7 +1,9 @@
 // The interactive layer over AppState: what only the window needs (dialogs,
 // prompts, pointer gestures, text being typed). Panels and input handlers
 // call the AppState commands; the script runner calls the same handlers with
-// synthetic events.
+// synthetic events. Each function takes the parts of the state it reads or
+// writes; those that edit the scene take the whole AppState, since a commit
+// re-renders the view and may stop the light tool (app_state.h).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -79,19 +81,22 @@ struct Ui {
 };
 
 // Runs `f`, turning an exception into an error banner; returns whether it succeeded.
-bool guard(AppState& state, const std::function<void()>& f);
-// Runs `f` after a frame that shows `label` (immediately when scripted).
-void runBusy(Ui& ui, AppState& state, const std::string& label, std::function<void()> f);
+bool guard(Feedback& feedback, const std::function<void()>& f);
+// Runs `f` after a frame that shows `label` (immediately when scripted);
+// its exception becomes a banner.
+void runBusy(Ui& ui, Feedback& feedback, const std::string& label, std::function<void()> f);
 // The merge key of the widget just drawn: a new key each time it is activated,
 // so one slider drag (or one text edit) is one undo step.
 std::string gestureKey(Ui& ui, const std::string& what);
 
 // Document actions with the unsaved-changes prompt in front of them.
 void requestOpen(Ui& ui, AppState& state, const std::string& path);
-void requestQuit(Ui& ui, AppState& state);
+void requestQuit(Ui& ui, const Document& document, const ViewState& view);
 void showOpenDialog(Ui& ui, AppState& state);
 // Saves to the document's path, or asks for one; `then` runs after a save.
-void saveOrAsk(Ui& ui, AppState& state, bool saveAs, std::function<void()> then = {});
+void saveOrAsk(Ui& ui, Document& document, const ViewState& view, Feedback& feedback, bool saveAs,
+               std::function<void()> then = {});
+// The dialog shows the export settings, which are edits of the scene.
 void showExportDialog(Ui& ui, AppState& state);
 
 // Pointer events in viewport pixels (the script sends the same).
@@ -99,14 +104,15 @@ enum class Button { Left, Right, Middle };
 void pointerPress(Ui& ui, AppState& state, Button button, Vec2 pixel, bool shift);
 void pointerMove(Ui& ui, AppState& state, Vec2 pixel);
 void pointerRelease(Ui& ui, AppState& state, Button button, Vec2 pixel);
-void pointerWheel(Ui& ui, AppState& state, double ticks);
+void pointerWheel(const Document& document, ViewState& view, double ticks);
 // Reads Dear ImGui's input for the viewport and the keyboard shortcuts.
 void handleViewportInput(Ui& ui, AppState& state);
 void handleShortcuts(Ui& ui, AppState& state);
 
 // Panels (panels.cpp, panels_lights.cpp) and the window frame (window_ui.cpp).
 void drawSidePanel(Ui& ui, AppState& state, double x, double y, double width, double height);
-void drawToolsSection(Ui& ui, AppState& state);
+// The tools and the view settings: they change no scene.
+void drawToolsSection(const Document& document, ViewState& view, Tools& tools, Feedback& feedback);
 void drawLinesSection(Ui& ui, AppState& state);
 void drawSceneSection(Ui& ui, AppState& state);
 // The export size and PNG background (scene.output: saved, undoable), shown
@@ -114,13 +120,15 @@ void drawSceneSection(Ui& ui, AppState& state);
 void exportSettingsWidgets(AppState& state, float width);
 void drawLightsSection(Ui& ui, AppState& state);
 double drawMenuBar(Ui& ui, AppState& state);  // returns its height
-void drawStatusBar(Ui& ui, AppState& state, double y, double width, double height);
-void drawBanners(Ui& ui, AppState& state);
+void drawStatusBar(Ui& ui, const Document& document, const ViewState& view, const Tools& tools, double y, double width,
+                   double height);
+void drawBanners(const Ui& ui, Feedback& feedback);  // the close buttons remove banners
 // What is wrong with the last frame's layout (ui.layout), one line each:
 // a panel section that cannot be scrolled into view, a panel or status bar
 // that runs off the window, a marker outside the view, a label that covers
 // the model where it had a free place. Empty when all is well.
-std::vector<std::string> layoutProblems(const Ui& ui, const AppState& state);
+// `viewport`: the size of the view the markers lie in.
+std::vector<std::string> layoutProblems(const Ui& ui, Viewport viewport);
 void drawModals(Ui& ui, AppState& state);
 
 }  // namespace photic::gui

@@ -171,14 +171,14 @@ bool ViewportRenderer::init(std::string& error) {
   return true;
 }
 
-void ViewportRenderer::uploadMesh(const AppState& state) {
-  const SceneGeometry& g = state.history.current().geometry;
-  if (meshKey_ == state.meshRevision && smoothKey_ == g.smoothNormals && radiusKey_ == g.smoothingRadius) return;
-  meshKey_ = state.meshRevision;
+void ViewportRenderer::uploadMesh(const Document& document, const ViewState& view) {
+  const SceneGeometry& g = document.scene().geometry;
+  if (meshKey_ == view.meshRevision && smoothKey_ == g.smoothNormals && radiusKey_ == g.smoothingRadius) return;
+  meshKey_ = view.meshRevision;
   smoothKey_ = g.smoothNormals;
   radiusKey_ = g.smoothingRadius;
   tintKey_ = ~0ull;
-  const Geometry& geometry = state.session->geometry();
+  const Geometry& geometry = document.session->geometry();
   const auto& P = geometry.mesh().positions;
   const auto& N = geometry.vertexNormals();  // the normals the lines are computed from
   std::vector<float> data(P.size() * 3);
@@ -209,18 +209,19 @@ void ViewportRenderer::uploadMesh(const AppState& state) {
   glBindVertexArray(0);
 }
 
-const std::vector<LightMarker>& ViewportRenderer::markers(const AppState& state) {
-  if (markersKey_ != state.regionRevision || markersMesh_ != state.meshRevision) {
-    markers_ = lightMarkers(state);
-    markersKey_ = state.regionRevision;
-    markersMesh_ = state.meshRevision;
+const std::vector<LightMarker>& ViewportRenderer::markers(const Document& document, const ViewState& view) {
+  if (markersKey_ != view.regionRevision || markersMesh_ != view.meshRevision) {
+    markers_ = lightMarkers(document);
+    markersKey_ = view.regionRevision;
+    markersMesh_ = view.meshRevision;
   }
   return markers_;
 }
 
-void ViewportRenderer::uploadTint(const AppState& state) {
-  if (tintKey_ == state.regionRevision) return;
-  tintKey_ = state.regionRevision;
+void ViewportRenderer::uploadTint(const Document& document, const ViewState& view, const Tools& tools) {
+  if (tintKey_ == view.regionRevision && tintSelectionKey_ == tools.selectionRevision) return;
+  tintKey_ = view.regionRevision;
+  tintSelectionKey_ = tools.selectionRevision;
   std::vector<std::uint8_t> tint(vertexCount_ * 4, 0);
   auto paint = [&](const std::vector<int>& region, Vec3 c, double weight) {
     for (int v : region) {
@@ -232,10 +233,10 @@ void ViewportRenderer::uploadTint(const AppState& state) {
       t[3] = std::uint8_t(std::lround(weight * 255));
     }
   };
-  if (state.showGizmos)
-    for (const LightMarker& m : markers(state))
-      paint(m.region, lightColor(m.index), !m.enabled ? 0.12 : m.index == state.selectedLight ? 0.45 : 0.28);
-  paint(state.selection, {1.0, 0.55, 0.1}, 0.5);
+  if (view.showGizmos)
+    for (const LightMarker& m : markers(document, view))
+      paint(m.region, lightColor(m.index), !m.enabled ? 0.12 : m.index == tools.selectedLight ? 0.45 : 0.28);
+  paint(tools.selection, {1.0, 0.55, 0.1}, 0.5);
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, tints_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(tint.size()), tint.data(), GL_DYNAMIC_DRAW);
@@ -244,11 +245,11 @@ void ViewportRenderer::uploadTint(const AppState& state) {
   glBindVertexArray(0);
 }
 
-void ViewportRenderer::uploadLines(const AppState& state) {
-  if (!state.render.result || linesKey_ == state.render.serial) return;
-  linesKey_ = state.render.serial;
+void ViewportRenderer::uploadLines(const ViewState& view) {
+  if (!view.render.result || linesKey_ == view.render.serial) return;
+  linesKey_ = view.render.serial;
   const auto start = std::chrono::steady_clock::now();
-  const LineOverlay& overlay = state.render.overlay;
+  const LineOverlay& overlay = view.render.overlay;
   textureX_ = overlay.x;
   textureY_ = overlay.y;
   textureWidth_ = overlay.image.width;
@@ -262,11 +263,12 @@ void ViewportRenderer::uploadLines(const AppState& state) {
   uploadMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-void ViewportRenderer::drawScene(const AppState& state, const ViewRect& rect, int framebufferHeight) {
-  const int w = state.viewport.width, h = state.viewport.height;
+void ViewportRenderer::drawScene(const Document& document, const ViewState& view, const Tools& tools,
+                                 const ViewRect& rect, int framebufferHeight) {
+  const int w = view.viewport.width, h = view.viewport.height;
   const int x = int(std::lround(rect.x * rect.scale));
   const int y = framebufferHeight - int(std::lround(rect.y * rect.scale)) - h;
-  const Scene& scene = state.history.current();
+  const Scene& scene = document.scene();
   glEnable(GL_SCISSOR_TEST);
   glScissor(x, y, w, h);
   glViewport(x, y, w, h);
@@ -275,18 +277,18 @@ void ViewportRenderer::drawScene(const AppState& state, const ViewRect& rect, in
   else glClearColor(0.80f, 0.80f, 0.82f, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glDisable(GL_SCISSOR_TEST);
-  if (!state.hasDocument || !programs_[0] || w < 1 || h < 1) return;
-  uploadMesh(state);
-  uploadTint(state);
+  if (!document.open || !programs_[0] || w < 1 || h < 1) return;
+  uploadMesh(document, view);
+  uploadTint(document, view, tools);
 
-  const Camera camera = workingCamera(state);
+  const Camera camera = workingCamera(document, view);
   ShadingParameters p;  // the rasteriser's constants
   p.light = scene.lights.main;
   p.toonBands = scene.shading.toonBands;
   p.ambient = scene.shading.ambient;
   if (scene.shading.enabled) {
     p.style = scene.shading.style;
-  } else if (state.ghostShading) {
+  } else if (view.ghostShading) {
     // Not part of the drawing: a pale Lambert so the model can be seen and painted.
     p.style = ShadingStyle::Lambert;
     p.ambient = 0.72;
@@ -335,10 +337,11 @@ void ViewportRenderer::drawScene(const AppState& state, const ViewRect& rect, in
   glUseProgram(0);
 }
 
-void ViewportRenderer::drawLines(const AppState& state, const ViewRect& rect, int framebufferHeight) {
-  const int w = state.viewport.width, h = state.viewport.height;
-  if (!state.hasDocument || w < 1 || h < 1) return;
-  uploadLines(state);
+void ViewportRenderer::drawLines(const ViewState& view, const ViewRect& rect, int framebufferHeight) {
+  const int w = view.viewport.width, h = view.viewport.height;
+  // A view render exists exactly when a document is open (openDocument stores the first).
+  if (!view.render.result || w < 1 || h < 1) return;
+  uploadLines(view);
   if (textureWidth_ < 1) return;
   glViewport(int(std::lround(rect.x * rect.scale)), framebufferHeight - int(std::lround(rect.y * rect.scale)) - h, w, h);
   glUseProgram(overlayProgram_);
@@ -359,23 +362,25 @@ void ViewportRenderer::drawLines(const AppState& state, const ViewRect& rect, in
   glUseProgram(0);
 }
 
-std::vector<MarkerPlacement> ViewportRenderer::drawOverlay(const AppState& state, const ViewRect& rect,
-                                                          int framebufferHeight, ImDrawList* list, Vec2 hoverPixel) {
+std::vector<MarkerPlacement> ViewportRenderer::drawOverlay(const Document& document, const ViewState& view,
+                                                           const Tools& tools, const ViewRect& rect,
+                                                           int framebufferHeight, ImDrawList* list, Vec2 hoverPixel) {
   std::vector<MarkerPlacement> placed;
-  if (!state.hasDocument) return placed;
+  if (!document.open) return placed;
   const double s = rect.scale;
   auto toWindow = [&](Vec2 px) { return ImVec2(float(rect.x + px.x / s), float(rect.y + px.y / s)); };
   list->PushClipRect(ImVec2(float(rect.x), float(rect.y)), ImVec2(float(rect.x + rect.width), float(rect.y + rect.height)));
 
-  const Camera camera = workingCamera(state);
-  const Projector projector(camera, state.viewport.width, state.viewport.height);
-  if (state.showGizmos && !markers(state).empty()) {
+  const Camera camera = workingCamera(document, view);
+  const Projector projector(camera, view.viewport.width, view.viewport.height);
+  if (view.showGizmos && !markers(document, view).empty()) {
+    const std::vector<LightMarker>& lights = markers(document, view);
     // The model's pixels are those whose depth the mesh pass wrote (cleared to 1).
     const int viewX = int(std::lround(rect.x * s)), viewTop = int(std::lround(rect.y * s));
     std::vector<float> depth;
     const CoversModel coversModel = [&](Vec2 lo, Vec2 hi) {
-      const int x0 = std::max(0, int(std::floor(lo.x))), x1 = std::min(state.viewport.width, int(std::ceil(hi.x)));
-      const int y0 = std::max(0, int(std::floor(lo.y))), y1 = std::min(state.viewport.height, int(std::ceil(hi.y)));
+      const int x0 = std::max(0, int(std::floor(lo.x))), x1 = std::min(view.viewport.width, int(std::ceil(hi.x)));
+      const int y0 = std::max(0, int(std::floor(lo.y))), y1 = std::min(view.viewport.height, int(std::ceil(hi.y)));
       if (x1 <= x0 || y1 <= y0) return false;
       depth.resize(std::size_t(x1 - x0) * (y1 - y0));
       glPixelStorei(GL_PACK_ALIGNMENT, 4);
@@ -383,20 +388,21 @@ std::vector<MarkerPlacement> ViewportRenderer::drawOverlay(const AppState& state
                    depth.data());
       return std::any_of(depth.begin(), depth.end(), [](float d) { return d < 1.0f; });
     };
-    const int hovered = hoverPixel.x >= 0 ? markerAt(state, markers(state), hoverPixel, kMarkerPickPixels) : -1;
-    placed = placeMarkers(state, markers(state), coversModel, hovered, [&](const std::string& text) {
-      const ImVec2 t = ImGui::CalcTextSize(text.c_str());
-      return Vec2{t.x * s, t.y * s};
-    });
+    const int hovered = hoverPixel.x >= 0 ? markerAt(document, view, lights, hoverPixel, kMarkerPickPixels) : -1;
+    placed =
+        placeMarkers(document, view, lights, coversModel, tools.selectedLight, hovered, [&](const std::string& text) {
+          const ImVec2 t = ImGui::CalcTextSize(text.c_str());
+          return Vec2{t.x * s, t.y * s};
+        });
     for (const MarkerPlacement& p : placed) {
       const LightMarker* m = nullptr;
-      for (const LightMarker& candidate : markers(state))
+      for (const LightMarker& candidate : lights)
         if (candidate.index == p.index) m = &candidate;
       const ImVec2 at = toWindow(p.pixel);
       const Vec3 c = m->enabled ? lightColor(m->index) : Vec3{0.6, 0.6, 0.6};
       if (projector.depth(m->centroid) > 0)
         list->AddLine(at, toWindow(projector.toPixel(m->centroid)), imColor(c, 0.9f), 1.5f);
-      const bool selected = m->index == state.selectedLight;
+      const bool selected = m->index == tools.selectedLight;
       const float radius = selected ? 9.f : 7.f;
       if (p.edge) {
         // An arrow on the border pointing at the light, which is out of the view.
@@ -426,10 +432,10 @@ std::vector<MarkerPlacement> ViewportRenderer::drawOverlay(const AppState& state
   }
   if (hoverPixel.x >= 0) {
     const ImVec2 at = toWindow(hoverPixel);
-    if (state.tool == Tool::Brush || state.tool == Tool::Erase)
-      list->AddCircle(at, float(state.brushRadiusPixels / s),
-                      state.tool == Tool::Brush ? IM_COL32(255, 140, 26, 255) : IM_COL32(60, 60, 60, 255), 0, 1.5f);
-    else if (state.tool == Tool::Light) {
+    if (tools.tool == Tool::Brush || tools.tool == Tool::Erase)
+      list->AddCircle(at, float(tools.brushRadiusPixels / s),
+                      tools.tool == Tool::Brush ? IM_COL32(255, 140, 26, 255) : IM_COL32(60, 60, 60, 255), 0, 1.5f);
+    else if (tools.tool == Tool::Light) {
       list->AddLine(ImVec2(at.x - 8, at.y), ImVec2(at.x + 8, at.y), IM_COL32(30, 30, 30, 255), 1.5f);
       list->AddLine(ImVec2(at.x, at.y - 8), ImVec2(at.x, at.y + 8), IM_COL32(30, 30, 30, 255), 1.5f);
     }
@@ -437,7 +443,7 @@ std::vector<MarkerPlacement> ViewportRenderer::drawOverlay(const AppState& state
   // A blank view says why and what to try, at its foot (the top holds the
   // banners): the line photic-render prints (scene/empty_drawing.h),
   // worked out once per render (renderView), not every frame.
-  if (const auto& hint = state.render.emptyHint) {
+  if (const auto& hint = view.render.emptyHint) {
     const float wrap = float(rect.width - 24);
     const ImVec2 size = ImGui::CalcTextSize(hint->c_str(), nullptr, false, wrap);
     list->AddText(nullptr, 0.f, ImVec2(float(rect.x + 12), float(rect.y + rect.height) - size.y - 12),

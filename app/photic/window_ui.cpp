@@ -47,7 +47,7 @@ void runPending(Ui& ui, AppState& state) {
   ui.pending = {};
   if (p.kind == Ui::Pending::Kind::Quit) ui.quit = true;
   if (p.kind == Ui::Pending::Kind::Open)
-    runBusy(ui, state, "Loading " + fs::path(p.path).filename().string() + " ...",
+    runBusy(ui, state.feedback, "Loading " + fs::path(p.path).filename().string() + " ...",
             [&state, path = p.path] { openDocument(state, path); });
 }
 
@@ -60,6 +60,9 @@ void centreNext() {
 
 double drawMenuBar(Ui& ui, AppState& state) {
   if (!ImGui::BeginMainMenuBar()) return 0;
+  Document& document = state.document;
+  ViewState& view = state.view;
+  Tools& tools = state.tools;
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("Open ...", "Ctrl+O")) showOpenDialog(ui, state);
     if (ImGui::BeginMenu("Open recent")) {
@@ -70,30 +73,33 @@ double drawMenuBar(Ui& ui, AppState& state) {
       ImGui::EndMenu();
     }
     ImGui::Separator();
-    if (ImGui::MenuItem("Save", "Ctrl+S", false, state.hasDocument)) saveOrAsk(ui, state, false);
-    if (ImGui::MenuItem("Save as ...", "Ctrl+Shift+S", false, state.hasDocument)) saveOrAsk(ui, state, true);
-    if (ImGui::MenuItem("Export ...", "Ctrl+E", false, state.hasDocument)) showExportDialog(ui, state);
+    if (ImGui::MenuItem("Save", "Ctrl+S", false, document.open)) saveOrAsk(ui, document, view, state.feedback, false);
+    if (ImGui::MenuItem("Save as ...", "Ctrl+Shift+S", false, document.open))
+      saveOrAsk(ui, document, view, state.feedback, true);
+    if (ImGui::MenuItem("Export ...", "Ctrl+E", false, document.open)) showExportDialog(ui, state);
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(ui, state);
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(ui, document, view);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    const std::string u = "Undo " + state.history.undoName(), r = "Redo " + state.history.redoName();
-    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, state.history.canUndo())) guard(state, [&] { undo(state); });
-    if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, state.history.canRedo())) guard(state, [&] { redo(state); });
+    const SceneHistory& history = document.history;
+    const std::string u = "Undo " + history.undoName(), r = "Redo " + history.redoName();
+    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, history.canUndo())) guard(state.feedback, [&] { undo(state); });
+    if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, history.canRedo()))
+      guard(state.feedback, [&] { redo(state); });
     ImGui::Separator();
-    if (ImGui::MenuItem("Clear selection", "Esc", false, !state.selection.empty())) clearSelection(state);
-    if (ImGui::MenuItem("Delete light", "Del", false, state.selectedLight >= 0))
-      guard(state, [&] { deleteLight(state, state.selectedLight); });
+    if (ImGui::MenuItem("Clear selection", "Esc", false, !tools.selection.empty())) clearSelection(tools);
+    if (ImGui::MenuItem("Delete light", "Del", false, tools.selectedLight >= 0))
+      guard(state.feedback, [&] { deleteLight(state, tools.selectedLight); });
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
-    if (ImGui::MenuItem("Reset view", "R")) resetView(state);
-    const bool ortho = state.view.projection == Camera::Projection::Orthographic;
+    if (ImGui::MenuItem("Reset view", "R")) resetView(view);
+    const bool ortho = view.camera.projection == Camera::Projection::Orthographic;
     if (ImGui::MenuItem("Orthographic", "P", ortho))
-      setProjection(state, ortho ? Camera::Projection::Perspective : Camera::Projection::Orthographic);
-    ImGui::MenuItem("Pale shading when unshaded", nullptr, &state.ghostShading);
-    if (ImGui::MenuItem("Light markers and regions", nullptr, &state.showGizmos)) ++state.regionRevision;
+      setProjection(document, view, ortho ? Camera::Projection::Perspective : Camera::Projection::Orthographic);
+    ImGui::MenuItem("Pale shading when unshaded", nullptr, &view.ghostShading);
+    if (ImGui::MenuItem("Light markers and regions", nullptr, &view.showGizmos)) ++view.regionRevision;
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
@@ -105,7 +111,8 @@ double drawMenuBar(Ui& ui, AppState& state) {
   return height;
 }
 
-void drawStatusBar(Ui& ui, AppState& state, double y, double width, double height) {
+void drawStatusBar(Ui& ui, const Document& document, const ViewState& view, const Tools& tools, double y, double width,
+                   double height) {
   ImGui::SetNextWindowPos(ImVec2(0, float(y)));
   ImGui::SetNextWindowSize(ImVec2(float(width), float(height)));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6, 4));
@@ -119,9 +126,9 @@ void drawStatusBar(Ui& ui, AppState& state, double y, double width, double heigh
   std::string counts, stages;
   std::size_t pieces = 0, types = 0;
   timing[0] = faces[0] = total[0] = 0;
-  const RenderResult* r = state.hasDocument && state.render.result ? &*state.render.result : nullptr;
+  const RenderResult* r = document.open && view.render.result ? &*view.render.result : nullptr;
   if (r) {
-    std::snprintf(timing, sizeof timing, "core %.1f ms  lines %.1f ms", state.render.renderMs, state.render.overlay.ms);
+    std::snprintf(timing, sizeof timing, "core %.1f ms  lines %.1f ms", view.render.renderMs, view.render.overlay.ms);
     std::snprintf(faces, sizeof faces, "%zu faces", r->mesh.faces);
     for (const auto& [name, ms] : r->timingsMs) {
       char line[96];
@@ -135,8 +142,8 @@ void drawStatusBar(Ui& ui, AppState& state, double y, double width, double heigh
     }
     std::snprintf(total, sizeof total, "%zu pieces in %zu types", pieces, types);
   }
-  const std::string tool = std::string(toolName(state.tool)) + (dirty(state) ? " | unsaved" : "");
-  const float progress = state.lightTool.running() ? 120 + ImGui::GetStyle().ItemSpacing.x : 0;
+  const std::string tool = std::string(toolName(tools.tool)) + (dirty(document, view) ? " | unsaved" : "");
+  const float progress = tools.lightTool.running() ? 120 + ImGui::GetStyle().ItemSpacing.x : 0;
   const float room = float(width) - 12 - progress;
   auto widthOf = [](const std::vector<const char*>& parts) {
     float w = 0;
@@ -162,9 +169,9 @@ void drawStatusBar(Ui& ui, AppState& state, double y, double width, double heigh
     else if (part == total || part == counts.c_str())
       ImGui::SetTooltip("visible pieces per line type:\n%s", counts.c_str());
   }
-  if (state.lightTool.running()) {
+  if (tools.lightTool.running()) {
     ImGui::SameLine();
-    ImGui::ProgressBar(float(state.lightTool.progress()), ImVec2(120, 0), "light ...");
+    ImGui::ProgressBar(float(tools.lightTool.progress()), ImVec2(120, 0), "light ...");
   }
   ui.layout.statusTop = y;
   ui.layout.statusWidth = width;
@@ -173,7 +180,7 @@ void drawStatusBar(Ui& ui, AppState& state, double y, double width, double heigh
   ImGui::PopStyleVar();
 }
 
-std::vector<std::string> layoutProblems(const Ui& ui, const AppState& state) {
+std::vector<std::string> layoutProblems(const Ui& ui, Viewport viewport) {
   const Ui::Layout& l = ui.layout;
   std::vector<std::string> out;
   char line[200];
@@ -192,7 +199,7 @@ std::vector<std::string> layoutProblems(const Ui& ui, const AppState& state) {
                   l.statusWidth);
     out.push_back(line);
   }
-  const double W = state.viewport.width, H = state.viewport.height;
+  const double W = viewport.width, H = viewport.height;
   for (const auto& m : l.markers) {
     if (m.pixel.x < 0 || m.pixel.y < 0 || m.pixel.x > W || m.pixel.y > H) {
       std::snprintf(line, sizeof line, "light %d's marker at (%.0f, %.0f) is outside the %.0fx%.0f view", m.index + 1,
@@ -207,32 +214,33 @@ std::vector<std::string> layoutProblems(const Ui& ui, const AppState& state) {
   return out;
 }
 
-void drawBanners(Ui& ui, AppState& state) {
-  if (state.banners.empty()) return;
+void drawBanners(const Ui& ui, Feedback& feedback) {
+  std::vector<Banner>& banners = feedback.banners;
+  if (banners.empty()) return;
   ImGui::SetNextWindowPos(ImVec2(float(ui.view.x + 8), float(ui.view.y + 8)));
   ImGui::SetNextWindowSizeConstraints(ImVec2(200, 0), ImVec2(float(std::max(220.0, ui.view.width - 16)), 400));
   // A pale red box behind an error, so the message stands out from the drawing.
-  const bool anyError = std::any_of(state.banners.begin(), state.banners.end(), [](const Banner& b) { return b.error; });
+  const bool anyError = std::any_of(banners.begin(), banners.end(), [](const Banner& b) { return b.error; });
   ImGui::PushStyleColor(ImGuiCol_WindowBg, anyError ? ImVec4(1, 0.93f, 0.91f, 1) : ImVec4(0.97f, 0.97f, 0.97f, 1));
   ImGui::Begin("messages", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
   int remove = -1;
-  const std::size_t first = state.banners.size() > 4 ? state.banners.size() - 4 : 0;  // the newest four
-  for (std::size_t i = first; i < state.banners.size(); ++i) {
+  const std::size_t first = banners.size() > 4 ? banners.size() - 4 : 0;  // the newest four
+  for (std::size_t i = first; i < banners.size(); ++i) {
     ImGui::PushID(int(i));
     if (ImGui::SmallButton("x")) remove = int(i);
     ImGui::SameLine();
-    const Banner& b = state.banners[i];
+    const Banner& b = banners[i];
     ImGui::PushTextWrapPos(float(std::max(220.0, ui.view.width - 40)));
     if (b.error) ImGui::TextColored(ImVec4(0.65f, 0.05f, 0.02f, 1), "%s", b.text.c_str());
     else ImGui::TextUnformatted(b.text.c_str());
     ImGui::PopTextWrapPos();
     ImGui::PopID();
   }
-  if (state.banners.size() > 1 && ImGui::SmallButton("dismiss all")) state.banners.clear();
+  if (banners.size() > 1 && ImGui::SmallButton("dismiss all")) banners.clear();
   ImGui::End();
   ImGui::PopStyleColor();
-  if (remove >= 0) state.banners.erase(state.banners.begin() + remove);
+  if (remove >= 0) banners.erase(banners.begin() + remove);
 }
 
 void drawModals(Ui& ui, AppState& state) {
@@ -244,11 +252,12 @@ void drawModals(Ui& ui, AppState& state) {
   }
   centreNext();
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    const std::string name = state.documentPath.empty() ? "the new scene" : fs::path(state.documentPath).filename().string();
+    const std::string& path = state.document.scenePath;
+    const std::string name = path.empty() ? "the new scene" : fs::path(path).filename().string();
     ImGui::Text("Save the changes to %s first?", name.c_str());
     if (ImGui::Button("Save", ImVec2(90, 0))) {
       ImGui::CloseCurrentPopup();
-      saveOrAsk(ui, state, false, [&ui, &state] { runPending(ui, state); });
+      saveOrAsk(ui, state.document, state.view, state.feedback, false, [&ui, &state] { runPending(ui, state); });
     }
     ImGui::SameLine();
     if (ImGui::Button("Discard", ImVec2(90, 0))) {
@@ -275,7 +284,7 @@ void drawModals(Ui& ui, AppState& state) {
     ImGui::Text("Restore the autosaved scene%s%s?", source.empty() ? "" : " of ", source.c_str());
     if (ImGui::Button("Restore", ImVec2(90, 0))) {
       ImGui::CloseCurrentPopup();
-      runBusy(ui, state, "Restoring ...", [&state] { restoreRecovery(state); });
+      runBusy(ui, state.feedback, "Restoring ...", [&state] { restoreRecovery(state); });
     }
     ImGui::SameLine();
     if (ImGui::Button("Discard", ImVec2(90, 0))) {

@@ -28,31 +28,12 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
-bool sameCamera(const SceneCamera& a, const SceneCamera& b) {
-  if (a.projection != b.projection || a.fovYDegrees != b.fovYDegrees || a.orthoHeight != b.orthoHeight ||
-      a.view.index() != b.view.index())
-    return false;
-  if (const auto* o = std::get_if<OrbitView>(&a.view)) {
-    const auto& p = std::get<OrbitView>(b.view);
-    return o->azimuthDegrees == p.azimuthDegrees && o->elevationDegrees == p.elevationDegrees &&
-           o->distance == p.distance;
-  }
-  const auto& l = std::get<LookAtView>(a.view);
-  const auto& m = std::get<LookAtView>(b.view);
-  return l.eye == m.eye && l.target == m.target && l.up == m.up;
-}
-
 // Whether going from `a` to `b` rebuilds the session's mesh or geometry, which
 // a running optimisation reads: it is stopped first.
-bool changesMesh(const Scene& a, const Scene& b) {
-  return a.mesh.path != b.mesh.path || a.mesh.rejectNonManifold != b.mesh.rejectNonManifold ||
-         a.mesh.weldVertices != b.mesh.weldVertices;
-}
+// (The scene structs' operator==, so no option is missed.)
+bool changesMesh(const Scene& a, const Scene& b) { return !(a.mesh == b.mesh); }
 
-bool changesGeometry(const Scene& a, const Scene& b) {
-  return changesMesh(a, b) || a.geometry.smoothNormals != b.geometry.smoothNormals ||
-         a.geometry.smoothingRadius != b.geometry.smoothingRadius;
-}
+bool changesGeometry(const Scene& a, const Scene& b) { return changesMesh(a, b) || !(a.geometry == b.geometry); }
 
 // The session now holds another cleaned mesh (vertex numbering included):
 // the viewport uploads it again and a painted selection no longer applies.
@@ -105,7 +86,7 @@ Scene currentScene(const Document& document, const ViewState& view) {
 }
 
 bool dirty(const Document& document, const ViewState& view) {
-  return document.open && (document.history.dirty() || !sameCamera(view.camera, document.savedCamera));
+  return document.open && (document.history.dirty() || !(view.camera == document.savedCamera));
 }
 
 double boundingRadius(const Document& document) {

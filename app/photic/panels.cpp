@@ -156,15 +156,15 @@ void lineTypeRow(Ui& ui, AppState& state, LineType type) {
     if (hasTrim(type)) {
       float trim = float(settings.trim);
       ImGui::SetNextItemWidth(120);
-      // Scale-free (a curvature measure times the mean edge length h), degrees for creases.
-      const char* label = type == LineType::Crease ? "trim (dihedral, \u00b0)" : "trim (x edge length h)";
-      const bool changed = ImGui::DragFloat(label, &trim, float(std::max(1e-5, defaultTrim(type) * 0.02)), 0.0f,
+      // Scale-free (a curvature measure times the feature size h), degrees for creases.
+      const std::string label = std::string("trim (") + lineTypeInfo(type).trimUnit + ")";
+      const bool changed = ImGui::DragFloat(label.c_str(), &trim, float(std::max(1e-5, defaultTrim(type) * 0.02)), 0.0f,
                                             1e6f, "%.5g");
       const std::string key = gestureKey(ui, toString(type) + " trim");
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (default %g)", trimMeaning(type), defaultTrim(type));
       if (changed) guard(state.feedback, [&] { setTrim(state, type, trim, key); });
     }
-    if (type == LineType::Contour) {
+    if (lineTypeInfo(type).hasOnCreases) {
       bool onCreases = settings.onCreases;
       if (ImGui::Checkbox("on creases", &onCreases))
         guard(state.feedback, [&] { setContoursOnCreases(state, onCreases); });
@@ -172,7 +172,7 @@ void lineTypeRow(Ui& ui, AppState& state, LineType type) {
         ImGui::SetTooltip("also draw the creases seen edge-on (one face toward the viewer, one away): the outline "
                           "where the surface folds sharply, which the vertex normals average away");
     }
-    if (type == LineType::Isophote) {
+    if (lineTypeInfo(type).hasLevels) {
       std::string& levels = ui.levelsText[index];
       if (ui.editingLevels != index) levels = levelsText(settings.levels);
       ImGui::SetNextItemWidth(160);

@@ -1,6 +1,9 @@
+// The line-type table (extract.h: LineTypeInfo) and the one extraction
+// function per type it points to.
 #include "photic/lines/extract.h"
 
 #include <algorithm>
+#include <array>
 #include <string>
 
 #include "photic/core/error.h"
@@ -14,117 +17,198 @@
 namespace photic {
 
 namespace {
-// Trims are rtsc's thresholds, with rtsc's feature size h (Geometry::featureSize,
-// docs/feature-lines.md): the defaults are rtsc's own rv_thresh and sug_thresh.
-constexpr double kDefaultRidgeTrim = 0.1;
-constexpr double kDefaultSuggestiveTrim = 0.01;
-constexpr double kDefaultSuggestiveHighlightTrim = 0.02;  // rtsc's sh_thresh
 
-constexpr LineType kAvailable[] = {
-    LineType::Isophote,      LineType::MeanCurvatureZero,   LineType::GaussianCurvatureZero,
-    LineType::Ridge,         LineType::Valley,              LineType::Crease,
-    LineType::SuggestiveHighlight, LineType::PrincipalHighlight, LineType::ApparentRidge,
-    LineType::SuggestiveContour,   LineType::Pel,           LineType::Boundary,
-    LineType::MeshContour,   LineType::Contour};
-
-struct TrimInfo {
-  LineType type;
-  double value;
-  const char* meaning;
-};
-// Defaults as the line functions define them (their headers explain the units).
-constexpr TrimInfo kTrims[] = {
-    {LineType::SuggestiveContour, kDefaultSuggestiveTrim,
-     "minimum D_w k_r tan(theta) x h^2 (rtsc's sug_thresh; h = rtsc's feature size)"},
-    {LineType::SuggestiveHighlight, kDefaultSuggestiveHighlightTrim,
-     "minimum -D_w k_r tan(theta) x h^2 (rtsc's sh_thresh; h = rtsc's feature size)"},
-    {LineType::PrincipalHighlight, SuggestiveParameters{}.highlightThreshold,
-     "minimum -D_w'D_w'(n.v) x h^2 (h = rtsc's feature size)"},
-    {LineType::ApparentRidge, ApparentRidgeParameters{}.curvatureThreshold,
-     "minimum (q1 x h)^2, q1 the view-dependent curvature (rtsc's ar_thresh; h = rtsc's feature size)"},
-    {LineType::Ridge, kDefaultRidgeTrim, "minimum k_max x h (rtsc's rv_thresh; h = rtsc's feature size)"},
-    {LineType::Valley, kDefaultRidgeTrim, "minimum -k_min x h (rtsc's rv_thresh; h = rtsc's feature size)"},
-    {LineType::Crease, kDefaultCreaseDegrees, "minimum dihedral angle between the faces, degrees (0..180)"},
-};
-
-const TrimInfo* trimInfo(LineType type) {
-  for (const auto& t : kTrims)
-    if (t.type == type) return &t;
-  return nullptr;
-}
-}  // namespace
-
-bool hasTrim(LineType type) { return trimInfo(type) != nullptr; }
-double defaultTrim(LineType type) { return hasTrim(type) ? trimInfo(type)->value : 0.0; }
-const char* trimMeaning(LineType type) { return hasTrim(type) ? trimInfo(type)->meaning : ""; }
-
-std::span<const LineType> availableLineTypes() { return kAvailable; }
-
-bool isAvailable(LineType type) { return std::find(std::begin(kAvailable), std::end(kAvailable), type) != std::end(kAvailable); }
-
-bool liesOnVisibilityBoundary(LineType type) { return type == LineType::Contour || type == LineType::MeshContour; }
-
-bool readsCamera(LineType type) {
-  switch (type) {
-    case LineType::Boundary:
-    case LineType::Crease:
-    case LineType::Ridge:
-    case LineType::Valley:
-    case LineType::MeanCurvatureZero:
-    case LineType::GaussianCurvatureZero: return false;
-    default: return true;
-  }
-}
-
-bool readsLights(LineType type) { return type == LineType::Pel || type == LineType::Isophote; }
-
-LineSet extractLines(LineType type, const Geometry& geometry, const PreparedLights& lights, const Camera& camera,
-                     const LineParameters& params, PelWorkspace* pel) {
-  LineSet out;
-  switch (type) {
-    case LineType::Pel: {
-      // The PEL stage thresholds while tracing: weak lines are never built.
-      PelParameters p;
-      p.threshold = params.threshold;
-      return photicExtremumLines(geometry, lights, camera, p, pel);
-    }
-    case LineType::Contour: out = smoothContours(geometry, camera, params.contours); break;
-    case LineType::MeshContour: out = meshContours(geometry, camera); break;
-    case LineType::SuggestiveContour:
-    case LineType::SuggestiveHighlight:
-    case LineType::PrincipalHighlight: {
-      SuggestiveParameters p;
-      p.derivativeThreshold = p.highlightThreshold = params.trim;
-      out = type == LineType::SuggestiveContour     ? suggestiveContours(geometry, camera, p)
-            : type == LineType::SuggestiveHighlight ? suggestiveHighlights(geometry, camera, p)
-                                                    : principalHighlights(geometry, camera, p);
-      break;
-    }
-    case LineType::ApparentRidge: {
-      ApparentRidgeParameters p;
-      p.curvatureThreshold = params.trim;
-      out = apparentRidges(geometry, camera, p);
-      break;
-    }
-    case LineType::Boundary: out = boundaries(geometry); break;
-    case LineType::Crease: out = creases(geometry, params.trim); break;
-    case LineType::Ridge:
-    case LineType::Valley: {
-      RidgeParameters p;
-      p.trim = params.trim;
-      out = type == LineType::Ridge ? ridges(geometry, p) : valleys(geometry, p);
-      break;
-    }
-    case LineType::MeanCurvatureZero: out = meanCurvatureZeros(geometry); break;
-    case LineType::GaussianCurvatureZero: out = gaussianCurvatureZeros(geometry); break;
-    case LineType::Isophote:
-      out = isophotes(geometry, camera, lights.rig.main, params.levels.empty() ? defaultIsophoteLevels() : params.levels);
-      break;
-    default: throw ParameterError("line type '" + toString(type) + "' cannot be drawn yet");
-  }
+// The threshold every type but the PELs applies after extraction (the PEL
+// stage thresholds while tracing, so weak lines are never built).
+LineSet thresholded(LineSet out, const LineParameters& params) {
   out.candidates = out.lines.size();
   out.threshold = applyThreshold(out.lines, params.threshold);
   return out;
+}
+
+LineSet extractPel(const Geometry& g, const PreparedLights& lights, const Camera& camera, const LineParameters& params,
+                   PelWorkspace* pel) {
+  PelParameters p;
+  p.threshold = params.threshold;
+  return photicExtremumLines(g, lights, camera, p, pel);
+}
+
+LineSet extractContours(const Geometry& g, const PreparedLights&, const Camera& camera, const LineParameters& params,
+                        PelWorkspace*) {
+  return thresholded(smoothContours(g, camera, params.contours), params);
+}
+
+LineSet extractMeshContours(const Geometry& g, const PreparedLights&, const Camera& camera,
+                            const LineParameters& params, PelWorkspace*) {
+  return thresholded(meshContours(g, camera), params);
+}
+
+// Suggestive contours and highlights and principal highlights share their
+// parameters: the trim is the derivative (or highlight) threshold.
+template <LineSet (*F)(const Geometry&, const Camera&, const SuggestiveParameters&)>
+LineSet extractSuggestive(const Geometry& g, const PreparedLights&, const Camera& camera,
+                          const LineParameters& params, PelWorkspace*) {
+  SuggestiveParameters p;
+  p.derivativeThreshold = p.highlightThreshold = params.trim;
+  return thresholded(F(g, camera, p), params);
+}
+
+LineSet extractApparentRidges(const Geometry& g, const PreparedLights&, const Camera& camera,
+                              const LineParameters& params, PelWorkspace*) {
+  ApparentRidgeParameters p;
+  p.curvatureThreshold = params.trim;
+  return thresholded(apparentRidges(g, camera, p), params);
+}
+
+LineSet extractBoundaries(const Geometry& g, const PreparedLights&, const Camera&, const LineParameters& params,
+                          PelWorkspace*) {
+  return thresholded(boundaries(g), params);
+}
+
+LineSet extractCreases(const Geometry& g, const PreparedLights&, const Camera&, const LineParameters& params,
+                       PelWorkspace*) {
+  return thresholded(creases(g, params.trim), params);
+}
+
+template <LineSet (*F)(const Geometry&, const RidgeParameters&)>
+LineSet extractRidges(const Geometry& g, const PreparedLights&, const Camera&, const LineParameters& params,
+                      PelWorkspace*) {
+  RidgeParameters p;
+  p.trim = params.trim;
+  return thresholded(F(g, p), params);
+}
+
+template <LineSet (*F)(const Geometry&)>
+LineSet extractCurvatureZeros(const Geometry& g, const PreparedLights&, const Camera&, const LineParameters& params,
+                              PelWorkspace*) {
+  return thresholded(F(g), params);
+}
+
+LineSet extractIsophotes(const Geometry& g, const PreparedLights& lights, const Camera& camera,
+                         const LineParameters& params, PelWorkspace*) {
+  return thresholded(
+      isophotes(g, camera, lights.rig.main, params.levels.empty() ? defaultIsophoteLevels() : params.levels), params);
+}
+
+// Trims are rtsc's thresholds, with rtsc's feature size h (Geometry::featureSize,
+// docs/feature-lines.md): the defaults are rtsc's own rv_thresh, sug_thresh,
+// sh_thresh and ar_thresh.
+constexpr double kDefaultRidgeTrim = 0.1;
+constexpr double kDefaultSuggestiveTrim = 0.01;
+constexpr double kDefaultSuggestiveHighlightTrim = 0.02;
+constexpr const char* kPerH = "x feature size h";
+constexpr StrengthThreshold kUpperQuarter{StrengthThreshold::Mode::Percentile, 75};
+
+std::vector<LineTypeInfo> buildTable() {
+  using T = LineType;
+  // Colours follow the dissertation's comparison figures: PELs black,
+  // contours blue, suggestive contours red, ridges cyan; valleys magenta,
+  // the opposite sign of curvature in the opposite printing ink. Ridges,
+  // valleys, suggestive contours and apparent ridges keep every line their
+  // trim passes, as rtsc draws them (docs/feature-lines.md, "Defaults"); the
+  // highlights, which rtsc leaves off, keep their stronger quarter.
+  std::vector<LineTypeInfo> t;
+  t.push_back({.type = T::Isophote, .name = "isophotes", .label = "isophotes", .color = "#6a6a6a", .width = 1.0,
+               .readsLights = true, .hasLevels = true, .sheetOrder = 6, .extract = extractIsophotes});
+  t.push_back({.type = T::MeanCurvatureZero, .name = "mean-curvature-zeros", .label = "mean curvature zeros",
+               .color = "#2f8f2f", .width = 1.0, .readsCamera = false, .sheetOrder = 9,
+               .extract = extractCurvatureZeros<meanCurvatureZeros>});
+  t.push_back({.type = T::GaussianCurvatureZero, .name = "gaussian-curvature-zeros", .label = "parabolic lines",
+               .color = "#8f8f2f", .width = 1.0, .readsCamera = false, .sheetOrder = 10,
+               .extract = extractCurvatureZeros<gaussianCurvatureZeros>});
+  t.push_back({.type = T::Ridge, .name = "ridges", .label = "ridges", .color = "#00a8c0",
+               .trimMeaning = "minimum k_max x h (rtsc's rv_thresh; h = rtsc's feature size)", .trimUnit = kPerH,
+               .trim = kDefaultRidgeTrim, .readsCamera = false, .eitherSide = true, .cullBackFaces = true,
+               .sheetOrder = 7, .extract = extractRidges<ridges>});
+  t.push_back({.type = T::Valley, .name = "valleys", .label = "valleys", .color = "#c8289a",
+               .trimMeaning = "minimum -k_min x h (rtsc's rv_thresh; h = rtsc's feature size)", .trimUnit = kPerH,
+               .trim = kDefaultRidgeTrim, .readsCamera = false, .eitherSide = true, .cullBackFaces = true,
+               .sheetOrder = 8, .extract = extractRidges<valleys>});
+  t.push_back({.type = T::Crease, .name = "creases", .label = "creases", .color = "#5c4326",
+               .trimMeaning = "minimum dihedral angle between the faces, degrees (0..180)",
+               .trimUnit = "dihedral, \u00b0", .trim = kDefaultCreaseDegrees, .readsCamera = false,
+               .eitherSide = true, .alongEdges = true, .sheetOrder = 11, .extract = extractCreases});
+  t.push_back({.type = T::SuggestiveHighlight, .name = "suggestive-highlights", .label = "suggestive highlights",
+               .color = "#e08a00", .threshold = kUpperQuarter,
+               .trimMeaning = "minimum -D_w k_r tan(theta) x h^2 (rtsc's sh_thresh; h = rtsc's feature size)",
+               .trimUnit = kPerH, .trim = kDefaultSuggestiveHighlightTrim, .sheetOrder = 3,
+               .extract = extractSuggestive<suggestiveHighlights>});
+  t.push_back({.type = T::PrincipalHighlight, .name = "principal-highlights", .label = "principal highlights",
+               .color = "#8a5a00", .threshold = kUpperQuarter,
+               .trimMeaning = "minimum -D_w'D_w'(n.v) x h^2 (h = rtsc's feature size)", .trimUnit = kPerH,
+               .trim = SuggestiveParameters{}.highlightThreshold, .sheetOrder = 4,
+               .extract = extractSuggestive<principalHighlights>});
+  t.push_back({.type = T::ApparentRidge, .name = "apparent-ridges", .label = "apparent ridges", .color = "#7a1fa2",
+               .width = 1.4,
+               .trimMeaning = "minimum (q1 x h)^2, q1 the view-dependent curvature (rtsc's ar_thresh; h = rtsc's "
+                              "feature size)",
+               .trimUnit = kPerH, .trim = ApparentRidgeParameters{}.curvatureThreshold, .eitherSide = true,
+               .sheetOrder = 5, .extract = extractApparentRidges});
+  t.push_back({.type = T::SuggestiveContour, .name = "suggestive-contours", .label = "suggestive contours",
+               .color = "#d02020", .width = 1.4,
+               .trimMeaning = "minimum D_w k_r tan(theta) x h^2 (rtsc's sug_thresh; h = rtsc's feature size)",
+               .trimUnit = kPerH, .trim = kDefaultSuggestiveTrim, .sheetOrder = 2,
+               .extract = extractSuggestive<suggestiveContours>});
+  t.push_back({.type = T::Pel, .name = "pel", .label = "PEL", .color = "#000000", .enabledByDefault = true,
+               .threshold = kDefaultPelThreshold, .readsLights = true, .sheetOrder = 0, .extract = extractPel});
+  // A flat or open model always shows its outline.
+  t.push_back({.type = T::Boundary, .name = "boundaries", .label = "boundaries", .color = "#3a3f58", .width = 1.6,
+               .enabledByDefault = true, .readsCamera = false, .eitherSide = true, .alongEdges = true,
+               .sheetOrder = 12, .extract = extractBoundaries});
+  t.push_back({.type = T::MeshContour, .name = "mesh-contours", .label = "mesh contours", .color = "#4f7fdf",
+               .width = 1.8, .onVisibilityBoundary = true, .eitherSide = true, .alongEdges = true,
+               .extract = extractMeshContours});
+  t.push_back({.type = T::Contour, .name = "contours", .label = "contours", .color = "#1f3fbf", .width = 1.8,
+               .enabledByDefault = true, .hasOnCreases = true, .onVisibilityBoundary = true, .contourLift = true,
+               .eitherSide = true, .sheetOrder = 1, .extract = extractContours});
+  return t;
+}
+
+struct Registry {
+  std::vector<LineTypeInfo> table = buildTable();
+  std::vector<LineType> types;
+  std::array<const LineTypeInfo*, kLineTypeCount> byType{};
+  Registry() {
+    for (const LineTypeInfo& info : table) {
+      types.push_back(info.type);
+      byType[std::size_t(info.type)] = &info;
+    }
+  }
+};
+
+const Registry& registry() {
+  static const Registry r;  // built on first use: no static initialisation order to mind
+  return r;
+}
+
+const LineTypeInfo* find(LineType type) {
+  const std::size_t i = std::size_t(type);
+  return i < std::size_t(kLineTypeCount) ? registry().byType[i] : nullptr;
+}
+
+}  // namespace
+
+std::span<const LineTypeInfo> lineTypeTable() { return registry().table; }
+
+const LineTypeInfo& lineTypeInfo(LineType type) {
+  if (const LineTypeInfo* info = find(type)) return *info;
+  throw ParameterError("line type " + std::to_string(int(type)) + " cannot be drawn yet");
+}
+
+bool hasTrim(LineType type) { return find(type) && find(type)->trimMeaning; }
+double defaultTrim(LineType type) { return hasTrim(type) ? find(type)->trim : 0.0; }
+const char* trimMeaning(LineType type) { return hasTrim(type) ? find(type)->trimMeaning : ""; }
+
+std::span<const LineType> availableLineTypes() { return registry().types; }
+bool isAvailable(LineType type) { return find(type) != nullptr; }
+
+bool liesOnVisibilityBoundary(LineType type) { return find(type) && find(type)->onVisibilityBoundary; }
+bool readsCamera(LineType type) { return !find(type) || find(type)->readsCamera; }
+bool readsLights(LineType type) { return find(type) && find(type)->readsLights; }
+
+LineSet extractLines(LineType type, const Geometry& geometry, const PreparedLights& lights, const Camera& camera,
+                     const LineParameters& params, PelWorkspace* pel) {
+  return lineTypeInfo(type).extract(geometry, lights, camera, params, pel);
 }
 
 }  // namespace photic

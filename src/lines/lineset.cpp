@@ -24,31 +24,13 @@ double LineSet::totalLength() const {
   return total;
 }
 
-std::string toString(LineType type) {
-  switch (type) {
-    case LineType::Pel: return "pel";
-    case LineType::Contour: return "contours";
-    case LineType::MeshContour: return "mesh-contours";
-    case LineType::Boundary: return "boundaries";
-    case LineType::Crease: return "creases";
-    case LineType::SuggestiveContour: return "suggestive-contours";
-    case LineType::SuggestiveHighlight: return "suggestive-highlights";
-    case LineType::PrincipalHighlight: return "principal-highlights";
-    case LineType::Ridge: return "ridges";
-    case LineType::Valley: return "valleys";
-    case LineType::ApparentRidge: return "apparent-ridges";
-    case LineType::Isophote: return "isophotes";
-    case LineType::MeanCurvatureZero: return "mean-curvature-zeros";
-    case LineType::GaussianCurvatureZero: return "gaussian-curvature-zeros";
-  }
-  return "unknown";
-}
+std::string toString(LineType type) { return isAvailable(type) ? lineTypeInfo(type).name : "unknown"; }
 
 LineType lineTypeFromString(const std::string& s) {
   std::string known;
-  for (LineType t : availableLineTypes()) {
-    const std::string name = toString(t);
-    if (s == name || s + "s" == name) return t;  // the singular is accepted too
+  for (const LineTypeInfo& info : lineTypeTable()) {
+    const std::string name = info.name;
+    if (s == name || s + "s" == name) return info.type;  // the singular is accepted too
     known += (known.empty() ? "" : ", ") + name;
   }
   if (s == "pels") return LineType::Pel;

@@ -17,15 +17,6 @@ namespace {
 
 constexpr int kMaxPanelSide = 16384;  // the raster writers' limit
 
-// The sheet's reading order: the dissertation's own lines first, then the
-// view-dependent classic lines, then the view-independent ones (SPEC 2).
-constexpr LineType kSheetOrder[] = {
-    LineType::Pel,         LineType::Contour,           LineType::SuggestiveContour,
-    LineType::SuggestiveHighlight, LineType::PrincipalHighlight, LineType::ApparentRidge,
-    LineType::Isophote,    LineType::Ridge,             LineType::Valley,
-    LineType::MeanCurvatureZero, LineType::GaussianCurvatureZero, LineType::Crease,
-    LineType::Boundary};
-
 RasterImage blank(int width, int height) {
   RasterImage img;
   img.width = width;
@@ -82,34 +73,20 @@ bool drewNothing(const RenderResult& r, bool hiddenLines) {
 }  // namespace
 
 std::vector<LineType> comparisonLineTypes() {
+  // The sheet's reading order (the table's sheetOrder): the dissertation's
+  // own lines first, then the view-dependent classic lines, then the
+  // view-independent ones (SPEC 2).
+  std::vector<const LineTypeInfo*> rows;
+  for (const LineTypeInfo& info : lineTypeTable())
+    if (info.sheetOrder >= 0) rows.push_back(&info);
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const LineTypeInfo* a, const LineTypeInfo* b) { return a->sheetOrder < b->sheetOrder; });
   std::vector<LineType> types;
-  for (LineType t : kSheetOrder)
-    if (isAvailable(t)) types.push_back(t);
-  // A type added to the registry later still gets a panel, at the end.
-  for (LineType t : sceneLineTypes())
-    if (t != LineType::MeshContour && std::find(types.begin(), types.end(), t) == types.end()) types.push_back(t);
+  for (const LineTypeInfo* info : rows) types.push_back(info->type);
   return types;
 }
 
-std::string comparisonLabel(LineType type) {
-  switch (type) {
-    case LineType::Pel: return "PEL";
-    case LineType::Contour: return "contours";
-    case LineType::MeshContour: return "mesh contours";
-    case LineType::Boundary: return "boundaries";
-    case LineType::Crease: return "creases";
-    case LineType::SuggestiveContour: return "suggestive contours";
-    case LineType::SuggestiveHighlight: return "suggestive highlights";
-    case LineType::PrincipalHighlight: return "principal highlights";
-    case LineType::Ridge: return "ridges";
-    case LineType::Valley: return "valleys";
-    case LineType::ApparentRidge: return "apparent ridges";
-    case LineType::Isophote: return "isophotes";
-    case LineType::MeanCurvatureZero: return "mean curvature zeros";
-    case LineType::GaussianCurvatureZero: return "parabolic lines";
-  }
-  return toString(type);
-}
+std::string comparisonLabel(LineType type) { return lineTypeInfo(type).label; }
 
 std::vector<SheetPanel> renderComparisonPanels(RenderSession& session, const Scene& scene,
                                                const ComparisonSheetOptions& options) {

@@ -87,40 +87,18 @@ void validateLight(const SceneLight& l, const std::string& field) {
 }  // namespace
 
 Scene::Scene() {
-  // Colours follow the dissertation's comparison figures: PELs black,
-  // contours blue, suggestive contours red, ridges cyan; valleys magenta,
-  // the opposite sign of curvature in the opposite printing ink.
-  struct Default {
-    LineType type;
-    const char* color;
-    double width;
-  };
-  constexpr Default defaults[] = {
-      {LineType::Pel, "#000000", 1.2},           {LineType::Contour, "#1f3fbf", 1.8},
-      {LineType::MeshContour, "#4f7fdf", 1.8},   {LineType::SuggestiveContour, "#d02020", 1.4},
-      {LineType::SuggestiveHighlight, "#e08a00", 1.2}, {LineType::PrincipalHighlight, "#8a5a00", 1.2},
-      {LineType::ApparentRidge, "#7a1fa2", 1.4}, {LineType::Isophote, "#6a6a6a", 1.0},
-      {LineType::Ridge, "#00a8c0", 1.2},         {LineType::Valley, "#c8289a", 1.2},
-      {LineType::Boundary, "#3a3f58", 1.6},      {LineType::Crease, "#5c4326", 1.2},
-      {LineType::MeanCurvatureZero, "#2f8f2f", 1.0}, {LineType::GaussianCurvatureZero, "#8f8f2f", 1.0},
-  };
   for (std::size_t i = 0; i < lines.size(); ++i) {
     lines[i].visible = style("#000000", 1.2, false);
     lines[i].hidden = hiddenStyle();
-    lines[i].trim = defaultTrim(LineType(i));
   }
-  for (const Default& d : defaults) lineType(d.type).visible = style(d.color, d.width, false);
-  lineType(LineType::Pel).enabled = true;
-  lineType(LineType::Pel).threshold = kDefaultPelThreshold;
-  lineType(LineType::Contour).enabled = true;
-  lineType(LineType::Boundary).enabled = true;  // a flat or open model always shows its outline
-  // Ridges, valleys, suggestive contours and apparent ridges keep every line
-  // their trim (rtsc's threshold, lines/extract.h) passes, as rtsc draws them,
-  // so a user who knows rtsc sees at least its lines (docs/feature-lines.md,
-  // "Defaults"); the highlights, which rtsc leaves off, keep their stronger quarter.
-  using M = StrengthThreshold::Mode;
-  lineType(LineType::SuggestiveHighlight).threshold = {M::Percentile, 75};
-  lineType(LineType::PrincipalHighlight).threshold = {M::Percentile, 75};
+  // Each type's defaults are its row of the line-type table (lines/extract.h).
+  for (const LineTypeInfo& info : lineTypeTable()) {
+    LineTypeSettings& l = lineType(info.type);
+    l.visible = style(info.color, info.width, false);
+    l.enabled = info.enabledByDefault;
+    l.threshold = info.threshold;
+    l.trim = info.trim;
+  }
 }
 
 LineTypeSettings& Scene::lineType(LineType type) { return lines[std::size_t(type)]; }

@@ -154,8 +154,8 @@ void readLineType(Reader& parent, LineType type, LineTypeSettings& l) {
   r.boolean("enabled", l.enabled);
   // Only the types that have a trim, levels or on_creases accept those keys.
   if (hasTrim(type)) r.number("trim", l.trim);
-  if (type == LineType::Isophote) r.numbers("levels", l.levels);
-  if (type == LineType::Contour) r.boolean("on_creases", l.onCreases);
+  if (lineTypeInfo(type).hasLevels) r.numbers("levels", l.levels);
+  if (lineTypeInfo(type).hasOnCreases) r.boolean("on_creases", l.onCreases);
   r.boolean("fade_by_strength", l.fadeByStrength);
   if (const json* t = r.find("threshold")) {
     const std::string name = r.field("threshold");
@@ -441,8 +441,8 @@ std::string toJson(const Scene& s, const std::string& baseDir) {
              {"visible", style(l.visible)},
              {"hidden", style(l.hidden)}};
     if (hasTrim(t)) entry["trim"] = l.trim;
-    if (t == LineType::Isophote) entry["levels"] = l.levels;
-    if (t == LineType::Contour) entry["on_creases"] = l.onCreases;
+    if (lineTypeInfo(t).hasLevels) entry["levels"] = l.levels;
+    if (lineTypeInfo(t).hasOnCreases) entry["on_creases"] = l.onCreases;
     entry["fade_by_strength"] = l.fadeByStrength;
   }
   j["lines"] = lines;

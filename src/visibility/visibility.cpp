@@ -180,11 +180,11 @@ class LineSplitter {
 // and valleys on faces turned away at all three corners are culled first,
 // as rtsc culls them (SurfaceTest::cullBackFaces).
 SurfaceTest surfaceTestFor(LineType type, const VisibilityParameters& params) {
+  const LineTypeInfo& info = lineTypeInfo(type);
   SurfaceTest test;
-  test.lift = type == LineType::Contour ? params.contourOffset : params.offset;
-  test.eitherSide = liesOnVisibilityBoundary(type) || type == LineType::Boundary || type == LineType::Crease ||
-                    type == LineType::ApparentRidge || type == LineType::Ridge || type == LineType::Valley;
-  test.alongEdges = type == LineType::MeshContour || type == LineType::Boundary || type == LineType::Crease;
+  test.lift = info.contourLift ? params.contourOffset : params.offset;
+  test.eitherSide = info.eitherSide;
+  test.alongEdges = info.alongEdges;
   return test;
 }
 
@@ -216,7 +216,7 @@ VisibleLines splitByVisibility(const LineSet& lines, const OcclusionTester& test
   test.fallbackEdgeLength = meanEdgeLength;
   // rtsc's back-face culling of ridges and valleys (SurfaceTest::cullBackFaces).
   test.vertexNormals = vertexNormals;
-  test.cullBackFaces = vertexNormals && (lines.type == LineType::Ridge || lines.type == LineType::Valley);
+  test.cullBackFaces = vertexNormals && lineTypeInfo(lines.type).cullBackFaces;
 
   // Each polyline is split independently into its own slot, and the slots are
   // joined in polyline order afterwards: the output does not depend on how

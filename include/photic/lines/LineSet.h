@@ -59,6 +59,7 @@ struct LineSet {
   double totalLength() const;  // working-space units
 };
 
+// One past the last LineType: a new type goes last in the enum and here.
 inline constexpr int kLineTypeCount = int(LineType::GaussianCurvatureZero) + 1;
 
 std::string toString(LineType type);  // "pel", "contours", "mesh-contours", ...

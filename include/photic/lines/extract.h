@@ -26,12 +26,63 @@ struct LineParameters {
   ContourParameters contours;
 };
 
+// The PEL threshold a new scene starts with. Strength is dimensionless
+// (docs/pel.md), so one absolute value fits every model; 0.3 was chosen by
+// looking at the bundled meshes: below ~0.1 scan noise shows as short
+// fragments, above ~0.6 defining lines of smooth models start to go.
+inline constexpr StrengthThreshold kDefaultPelThreshold{StrengthThreshold::Mode::Absolute, 0.3};
+
+// Extracts one line type (the row's function; extractLines calls it).
+using ExtractFunction = LineSet (*)(const Geometry& geometry, const PreparedLights& lights, const Camera& camera,
+                                    const LineParameters& params, PelWorkspace* pel);
+
+// Everything a line type is, in one row of one table (src/lines/extract.cpp),
+// read by the registry functions below, the scene defaults and JSON, the
+// CLI's --help, the GUI's line panels, visibility and the comparison sheet.
+// Adding a line type is one row and one extraction function
+// (docs/architecture.md, "How to add a line type").
+struct LineTypeInfo {
+  LineType type = LineType::Pel;
+  const char* name = "";   // scene file, command line, SVG layer: "suggestive-contours"
+  const char* label = "";  // for people (GUI, comparison sheet): "suggestive contours"
+  const char* color = "#000000";  // default visible style
+  double width = 1.2;             // pixels
+  bool enabledByDefault = false;
+  StrengthThreshold threshold{StrengthThreshold::Mode::Absolute, 0.0};  // default strength threshold
+  // The type's one trim (docs/feature-lines.md); trimMeaning null: none.
+  const char* trimMeaning = nullptr;  // one line for --help and tooltips
+  const char* trimUnit = nullptr;     // short, for a field label: "x feature size h"
+  double trim = 0;                    // default
+  // What extraction reads besides the geometry and parameters (so a caller
+  // may keep the lines while neither changes): the camera (view-dependent
+  // types, and lit ones whose main light follows the view), the lights.
+  bool readsCamera = true;
+  bool readsLights = false;
+  // Its extra parameters: isophote levels; the contours' "on creases".
+  bool hasLevels = false;
+  bool hasOnCreases = false;
+  // How visibility tests its samples (visibility.h, SurfaceTest): lies on
+  // the visibility boundary (contours); the contours' own lift; seen from
+  // either side of the surface; lies along mesh edges; ridges' back-face cull.
+  bool onVisibilityBoundary = false;
+  bool contourLift = false;
+  bool eitherSide = false;
+  bool alongEdges = false;
+  bool cullBackFaces = false;
+  int sheetOrder = -1;  // position in the comparison sheet; -1: no panel
+  ExtractFunction extract = nullptr;
+};
+
+// The available types in drawing order (later types are drawn on top): only
+// these are offered on the command line and in scenes.
+std::span<const LineTypeInfo> lineTypeTable();
+// The row of `type`; throws ParameterError for a type the table lacks.
+const LineTypeInfo& lineTypeInfo(LineType type);
+
 bool hasTrim(LineType type);
 double defaultTrim(LineType type);
 const char* trimMeaning(LineType type);  // one line for --help and the docs
 
-// The line types that can be extracted, in drawing order (later types are
-// drawn on top). Only these are offered on the command line and in scenes.
 std::span<const LineType> availableLineTypes();
 bool isAvailable(LineType type);
 
@@ -39,10 +90,6 @@ bool isAvailable(LineType type);
 // visibility offset (SPEC 3).
 bool liesOnVisibilityBoundary(LineType type);
 
-// What an extraction reads besides the geometry and its parameters, so that a
-// caller can keep a type's lines while neither changes: the camera (the
-// view-dependent types, and the lit ones whose main light is a headlight or
-// the eye point) and the lights (PELs and isophotes).
 bool readsCamera(LineType type);
 bool readsLights(LineType type);
 

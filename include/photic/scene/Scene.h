@@ -23,12 +23,6 @@
 
 namespace photic {
 
-// The PEL threshold a new scene starts with. Strength is dimensionless
-// (docs/pel.md), so one absolute value fits every model; 0.3 was chosen by
-// looking at the bundled meshes: below ~0.1 scan noise shows as short
-// fragments, above ~0.6 defining lines of smooth models start to go.
-inline constexpr StrengthThreshold kDefaultPelThreshold{StrengthThreshold::Mode::Absolute, 0.3};
-
 struct SceneMesh {
   std::string path;  // as usable from the current directory (scene files store it relative)
   bool rejectNonManifold = false;

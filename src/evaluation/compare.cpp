@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "photic/core/error.h"
+#include "photic/output/writers.h"  // readPng (compareFiles)
 
 namespace photic {
 

@@ -1,4 +1,3 @@
-#include <cmath>
 #include <string>
 #include <vector>
 
@@ -12,26 +11,6 @@ namespace {
 // Points just in front of it project far outside the image; it is kept small
 // so that nothing a camera actually frames is cut.
 constexpr double kNearDepth = 1e-3;
-
-// Projector does not expose its projection type, so it is read off the
-// mapping: an orthographic projection ignores movement along the viewing
-// axis, a perspective one does not (except for points on the axis itself,
-// hence three probes of which at most one can lie on it).
-bool projectsPerspective(const Projector& projector) {
-  const Vec3 origin{0, 0, 0};
-  const double d0 = projector.depth(origin);
-  // depth() is affine in p, so its differences along the axes give the view axis.
-  const Vec3 f = normalized(Vec3{projector.depth({1, 0, 0}) - d0, projector.depth({0, 1, 0}) - d0,
-                                 projector.depth({0, 0, 1}) - d0});
-  const Vec3 r = normalized(cross(f, std::abs(f.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
-  const Vec3 u = cross(f, r);
-  const Vec3 base = origin + f * (1.0 - d0);  // depth 1
-  for (const Vec3 q : {base, base + r, base + u}) {
-    const Vec2 a = projector.toPixel(q), b = projector.toPixel(q + f);
-    if (norm(a - b) > 1e-6 * (1.0 + norm(a))) return true;
-  }
-  return false;
-}
 
 std::vector<Polyline2D> projectAll(const Polyline& line, const Projector& projector) {
   Polyline2D out;
@@ -91,7 +70,7 @@ std::vector<Polyline2D> projectPolylines(const std::vector<Polyline>& lines, con
   if (opacity.size() != lines.size())
     throw ParameterError("projectPolylines: " + std::to_string(opacity.size()) + " opacities for " +
                          std::to_string(lines.size()) + " lines");
-  const bool perspective = projectsPerspective(projector);
+  const bool perspective = projector.camera().isPerspective();
   std::vector<Polyline2D> result;
   result.reserve(lines.size());
   std::vector<double> depth;

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "photic/lighting/Camera.h"
+#include "photic/core/Camera.h"
 
 namespace photic {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "photic/core/Camera.h"
 #include "photic/core/error.h"
-#include "photic/lighting/Camera.h"
 #include "photic/visibility/visibility.h"
 
 namespace photic {

@@ -7,6 +7,7 @@
 
 #include "photic/core/error.h"
 #include "photic/evaluation/compare.h"
+#include "photic/output/writers.h"
 #include "support/temp_dir.h"
 
 using namespace photic;

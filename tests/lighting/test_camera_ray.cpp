@@ -2,7 +2,7 @@
 // pixel projects back onto that pixel, for both projections.
 #include <gtest/gtest.h>
 
-#include "photic/lighting/Camera.h"
+#include "photic/core/Camera.h"
 
 using namespace photic;
 

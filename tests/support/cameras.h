@@ -1,7 +1,7 @@
 // Cameras as the tests set them up: looking from an eye point at the origin,
 // +Y up, the projection's default field of view or height.
 #pragma once
-#include "photic/lighting/Camera.h"
+#include "photic/core/Camera.h"
 
 namespace photic::testing {
 

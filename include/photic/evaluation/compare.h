@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "photic/output/writers.h"
+#include "photic/core/RasterImage.h"
 
 namespace photic {
 

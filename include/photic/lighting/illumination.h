@@ -3,7 +3,7 @@
 #pragma once
 #include <vector>
 
-#include "photic/lighting/Camera.h"
+#include "photic/core/Camera.h"
 #include "photic/lighting/lights.h"
 
 namespace photic {

@@ -10,7 +10,7 @@
 // t1 the surface direction P⁻¹ s1 whose image is the maximiser s1 (so t1 has
 // unit screen length). Apparent ridges: D_{t1} q1 = 0, D_{t1}D_{t1} q1 < 0.
 #pragma once
-#include "photic/lighting/Camera.h"
+#include "photic/core/Camera.h"
 #include "photic/lines/LineSet.h"
 #include "photic/lines/strength.h"
 

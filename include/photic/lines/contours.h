@@ -1,7 +1,7 @@
 // Occluding contours (SPEC 2): the zero set of n·v with per-vertex normals
 // (smooth contours) and the mesh edges between front- and back-facing faces.
 #pragma once
-#include "photic/lighting/Camera.h"
+#include "photic/core/Camera.h"
 #include "photic/lines/LineSet.h"
 #include "photic/lines/mesh_features.h"
 

@@ -4,7 +4,7 @@
 #include <span>
 #include <vector>
 
-#include "photic/lighting/Camera.h"
+#include "photic/core/Camera.h"
 #include "photic/lighting/illumination.h"
 #include "photic/lines/LineSet.h"
 #include "photic/lines/contours.h"

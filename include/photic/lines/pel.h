@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "photic/lighting/Camera.h"
+#include "photic/core/Camera.h"
 #include "photic/lighting/illumination.h"
 #include "photic/lines/LineSet.h"
 #include "photic/lines/strength.h"

@@ -13,7 +13,7 @@
 #pragma once
 #include <vector>
 
-#include "photic/lighting/Camera.h"
+#include "photic/core/Camera.h"
 #include "photic/lines/LineSet.h"
 #include "photic/lines/strength.h"
 

@@ -3,13 +3,13 @@
 // underlay (a shaded render). The SVG and the PNG are both drawn from this one
 // struct, so they always agree.
 #pragma once
-#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "photic/core/Camera.h"
+#include "photic/core/RasterImage.h"  // the underlay; also what includers of this header have always got
 #include "photic/core/vec.h"
-#include "photic/lighting/Camera.h"
 #include "photic/lines/LineSet.h"
 
 namespace photic {
@@ -32,12 +32,6 @@ struct DrawingLayer {
   std::string name;  // shown as the layer name in Inkscape, e.g. "pel" or "pel hidden"
   LineStyle style;
   std::vector<Polyline2D> polylines;
-};
-
-// 8-bit RGBA, row-major from the top-left, straight (not premultiplied) alpha.
-struct RasterImage {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgba;
 };
 
 struct Drawing {

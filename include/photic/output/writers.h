@@ -16,8 +16,6 @@ namespace photic {
 std::string svgDocument(const Drawing& drawing);
 void writeSvg(const Drawing& drawing, const std::string& path);
 
-enum class Background { White, Transparent };
-
 // Anti-aliased rendering of the drawing (round caps and joins) with cairo:
 // background, then the underlay, then the layers.
 RasterImage rasterize(const Drawing& drawing, Background background);

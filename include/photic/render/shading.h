@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "photic/core/Camera.h"
+#include "photic/core/RasterImage.h"
 #include "photic/core/vec.h"
 #include "photic/geometry/Geometry.h"
-#include "photic/lighting/Camera.h"
 #include "photic/lighting/lights.h"
-#include "photic/output/writers.h"
 
 namespace photic {
 

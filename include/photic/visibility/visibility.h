@@ -10,7 +10,7 @@
 #include <span>
 #include <vector>
 
-#include "photic/lighting/Camera.h"
+#include "photic/core/Camera.h"
 #include "photic/lines/LineSet.h"
 #include "photic/mesh/TriMesh.h"
 

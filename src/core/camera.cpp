@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "photic/lighting/Camera.h"
+#include "photic/core/Camera.h"
 
 namespace photic {
 

@@ -17,6 +17,22 @@
 
 namespace photic {
 
+namespace detail {
+// What E needs of a region: the region (sorted, unique), its 1-ring closure
+// (the columns of its gradient-operator rows) with positions and normals, and
+// per region vertex i its operator row renumbered onto closure indices,
+// rowStart[i] .. rowStart[i+1], and its area A_i.
+struct RegionStencil {
+  std::vector<int> region;
+  std::vector<Vec3> closurePosition, closureNormal;
+  std::vector<int> rowStart, column;
+  std::vector<double> coefficient;  // (cu, cw) interleaved, as VertexGradientOperator
+  std::vector<double> area;
+  // Σ_i A_i |∇f_i|² for f = the light on the closure; `f` is scratch.
+  double energy(const AuxiliaryLight& light, std::vector<double>& f) const;
+};
+}  // namespace detail
+
 namespace {
 constexpr double kDegree = M_PI / 180.0;
 using detail::Coords;
@@ -146,15 +162,15 @@ OptimalLightProblem::OptimalLightProblem(const Geometry& geometry, std::vector<i
   if (!positive(o.valueTolerance) || !positive(o.angleTolerance)) fail("tolerances must be positive numbers");
   checkLightConstants(o.intensity, o.kc, o.kl, o.kq);
 
-  stencil_ = buildStencil(geometry, std::move(region));
+  stencil_ = std::make_shared<const detail::RegionStencil>(buildStencil(geometry, std::move(region)));
   double total = 0;
-  centroid_ = areaCentroid(geometry, stencil_.region, &total);
+  centroid_ = areaCentroid(geometry, stencil_->region, &total);
   if (!(total > 0)) fail("the region has zero area");
   const auto& P = geometry.mesh().positions;
   const auto& N = geometry.vertexNormals();
   const auto& A = geometry.vertexAreas();
   Vec3 n;
-  for (int v : stencil_.region) {
+  for (int v : stencil_->region) {
     n += A[v] * N[v];
     regionRadius_ = std::max(regionRadius_, norm(P[v] - centroid_));
   }
@@ -177,6 +193,8 @@ OptimalLightProblem::OptimalLightProblem(const Geometry& geometry, std::vector<i
   tangentW_ = cross(meanNormal_, tangentU_);
 }
 
+const std::vector<int>& OptimalLightProblem::region() const { return stencil_->region; }
+
 AuxiliaryLight OptimalLightProblem::lightAtTangent(double a, double b, double r) const {
   const double theta = std::hypot(a, b);
   const double s = theta > 0 ? std::sin(theta) / theta : 1.0;
@@ -187,7 +205,7 @@ AuxiliaryLight OptimalLightProblem::lightAtTangent(double a, double b, double r)
   light.kc = options_.kc;
   light.kl = options_.kl;
   light.kq = options_.kq;
-  light.region = stencil_.region;
+  light.region = stencil_->region;
   if (type_ == AuxiliaryLight::Type::Directional) {
     light.direction = -toward;
     light.position = centroid_ + rMax_ * toward;
@@ -223,7 +241,7 @@ AuxiliaryLight OptimalLightProblem::withCutoff(AuxiliaryLight light) const {
 
 double OptimalLightProblem::energy(const AuxiliaryLight& light) const {
   std::vector<double> f;
-  return stencil_.energy(light, f);
+  return stencil_->energy(light, f);
 }
 
 bool OptimalLightProblem::feasible(const AuxiliaryLight& light) const {
@@ -284,7 +302,7 @@ OptimalLightResult OptimalLightProblem::solve(const OptimizeProgress& progress, 
       refused.store(true, std::memory_order_relaxed);
       return false;
     }
-    f = sign * stencil_.energy(light(x), scratch);
+    f = sign * stencil_->energy(light(x), scratch);
     reporter.add(1);
     return true;
   };

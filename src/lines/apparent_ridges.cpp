@@ -185,10 +185,7 @@ LineSet apparentRidges(const Geometry& geometry, const Camera& camera, const App
     return params.includeValleys || kn > 0 ? t : -1.f;
   });
 
-  LineSet out;
-  out.type = LineType::ApparentRidge;
-  out.lines = traceEdgeCrossings(geometry, x, &params.threshold, &out.threshold, &out.candidates);
-  return out;
+  return lineSetOf(LineType::ApparentRidge, traceEdgeCrossings(geometry, x, params.threshold));
 }
 
 }  // namespace photic

@@ -87,7 +87,7 @@ LineSet smoothContours(const Geometry& geometry, const Camera& camera, const Con
   });
   LineSet out;
   out.type = LineType::Contour;
-  out.lines = traceEdgeCrossings(geometry, x);
+  out.lines = traceEdgeCrossings(geometry, x).lines;
   if (params.onCreases)
     for (Polyline& line : creaseContours(geometry, camera, params.creaseDegrees)) {
       line.strength = polylineLength(line);  // density 1, as for the zero crossings

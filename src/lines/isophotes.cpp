@@ -36,8 +36,8 @@ LineSet isophotes(const Geometry& geometry, const Camera& camera, MainLight ligh
       density = (1 - t) * gradient[a] + t * gradient[b];
       return t;
     });
-    auto lines = traceEdgeCrossings(geometry, x, nullptr, nullptr, nullptr, &workspace);
-    for (auto& line : lines) out.lines.push_back(std::move(line));
+    for (auto& line : traceEdgeCrossings(geometry, x, std::nullopt, &workspace).lines)
+      out.lines.push_back(std::move(line));
   }
   out.candidates = out.lines.size();
   return out;

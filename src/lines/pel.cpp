@@ -1,9 +1,11 @@
 // Photic Extremum Lines per frame (SPEC 1.1, 1.2, 1.4).
+#include "edge_pass.h"
 #include "photic/lines/pel.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -11,6 +13,29 @@
 #include "photic/lines/trace.h"
 
 namespace photic {
+
+struct PelWorkspace::Buffers {
+  // One per illumination function: [0] main light, [1 + L] auxiliary light L.
+  struct Function {
+    PelFields fields;
+    // (g, h, k) together: the edge pass reads all three at both ends of every
+    // edge, so one record per vertex is one load.
+    std::vector<std::array<double, 3>> ghk;
+  };
+  std::vector<Function> functions;
+  EdgeCrossings crossings;
+  TraceWorkspace trace;
+};
+
+PelWorkspace::PelWorkspace() = default;
+PelWorkspace::~PelWorkspace() = default;
+PelWorkspace::PelWorkspace(PelWorkspace&&) noexcept = default;
+PelWorkspace& PelWorkspace::operator=(PelWorkspace&&) noexcept = default;
+
+PelWorkspace::Buffers& PelWorkspace::buffers() {
+  if (!buffers_) buffers_ = std::make_unique<Buffers>();
+  return *buffers_;
+}
 
 namespace {
 // Runs body(v) for every v in `rows` (or 0..V when rows is null), in parallel.
@@ -29,7 +54,6 @@ void resize(PelFields& F, std::size_t V) {
   F.ww.resize(V);
   F.h.resize(V);
   F.k.resize(V);
-  F.ghk.resize(V);
 }
 
 // g = |∇f| and w = ∇f/|∇f| on `rows`.
@@ -60,16 +84,16 @@ void directionalDerivative(const VertexGradientOperator& op, const PelFields& F,
 }
 
 // The chain f → g, w → h → k. rows[d] lists where quantity d is needed
-// (null: everywhere); each step reads its input one ring further out.
+// (null: everywhere); each step reads its input one ring further out. With
+// `ghk`, (g, h, k) are also packed there for the edge pass.
 void chain(const Geometry& geometry, PelFields& F, const std::vector<int>* gRows, const std::vector<int>* hRows,
-           const std::vector<int>* kRows, double minGradient) {
+           const std::vector<int>* kRows, double minGradient, std::vector<std::array<double, 3>>* ghk = nullptr) {
   const auto& op = geometry.vertexGradient();
   const std::size_t V = geometry.vertexCount();
   gradientMagnitude(op, F, gRows, V, minGradient);
   directionalDerivative(op, F, F.g, F.h, hRows, V);
   directionalDerivative(op, F, F.h, F.k, kRows, V);
-  // The edge pass reads g, h, k at both ends of every edge: one record per vertex.
-  forRows(kRows, V, [&](int v) { F.ghk[v] = {F.g[v], F.h[v], F.k[v]}; });
+  if (ghk) forRows(kRows, V, [&](int v) { (*ghk)[v] = {F.g[v], F.h[v], F.k[v]}; });
 }
 }  // namespace
 
@@ -81,13 +105,18 @@ void pelDerivativeChain(const Geometry& geometry, PelFields& fields, double minG
 LineSet photicExtremumLines(const Geometry& geometry, const PreparedLights& lights, const Camera& camera,
                             const PelParameters& params, PelWorkspace* workspace) {
   PelWorkspace local;
-  PelWorkspace& ws = workspace ? *workspace : local;
+  PelWorkspace& frame = workspace ? *workspace : local;
+  PelWorkspace::Buffers& ws = frame.buffers();
+  PelWorkspace::Timings& timings = frame.timings;
   const std::size_t V = geometry.vertexCount();
   const auto& P = geometry.mesh().positions;
   const auto& N = geometry.vertexNormals();
   const std::size_t nFunctions = 1 + lights.rig.auxiliary.size();
-  ws.fields.resize(nFunctions);
-  for (auto& F : ws.fields) resize(F, V);
+  ws.functions.resize(nFunctions);
+  for (auto& F : ws.functions) {
+    resize(F.fields, V);
+    F.ghk.resize(V);
+  }
 
   using Clock = std::chrono::steady_clock;
   auto lap = [last = Clock::now()](double& into) mutable {
@@ -95,58 +124,44 @@ LineSet photicExtremumLines(const Geometry& geometry, const PreparedLights& ligh
     into = std::chrono::duration<double, std::milli>(now - last).count();
     last = now;
   };
-  ws.timings = {};
+  timings = {};
   double derivatives = 0;
 
   // Main light everywhere (it owns every vertex outside all regions).
-  mainIllumination(camera, lights.rig.main, lights.rig.mainIntensity, P, N, ws.fields[0].f);
-  lap(ws.timings.illumination);
-  chain(geometry, ws.fields[0], nullptr, nullptr, nullptr, params.minGradient);
+  mainIllumination(camera, lights.rig.main, lights.rig.mainIntensity, P, N, ws.functions[0].fields.f);
+  lap(timings.illumination);
+  chain(geometry, ws.functions[0].fields, nullptr, nullptr, nullptr, params.minGradient, &ws.functions[0].ghk);
   lap(derivatives);
-  ws.timings.derivatives += derivatives;
+  timings.derivatives += derivatives;
 
   // Each auxiliary light only where its function is read (SPEC 1.2: one
   // function per vertex neighbourhood and per edge).
   for (std::size_t L = 0; L < lights.rig.auxiliary.size(); ++L) {
-    PelFields& F = ws.fields[1 + L];
+    auto& F = ws.functions[1 + L];
     const auto& dom = lights.domain[L];
     const AuxiliaryLight& light = lights.rig.auxiliary[L];
-    forRows(&dom[4], V, [&](int v) { F.f[v] = auxiliaryIllumination(light, P[v], N[v]); });
-    chain(geometry, F, &dom[3], &dom[2], &dom[1], params.minGradient);
+    forRows(&dom[4], V, [&](int v) { F.fields.f[v] = auxiliaryIllumination(light, P[v], N[v]); });
+    chain(geometry, F.fields, &dom[3], &dom[2], &dom[1], params.minGradient, &F.ghk);
     lap(derivatives);
-    ws.timings.derivatives += derivatives;
+    timings.derivatives += derivatives;
   }
 
   // Kept crossings: h changes sign and the interpolated k is negative (a
-  // maximum of |∇f| along w), both ends evaluated with the edge's function.
-  const auto& topo = geometry.topology();
-  const std::size_t E = topo.edgeCount();
-  ws.crossingT.resize(E);
-  ws.crossingG.resize(E);
+  // maximum of |∇f| along w), both ends evaluated with the edge's function;
+  // the density stored is the interpolated |∇f| (SPEC 1.4 steps 5, 7).
   const bool anyAux = nFunctions > 1;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, E, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t e = r.begin(); e < r.end(); ++e) {
-      const int a = topo.edgeVertices[e][0], b = topo.edgeVertices[e][1];
-      const auto& ghk = ws.fields[anyAux ? 1 + edgeRegion(lights, a, b) : 0].ghk;
-      const auto &A = ghk[a], &B = ghk[b];
-      float t = -1.f;
-      if (A[0] > params.minGradient && B[0] > params.minGradient) {
-        t = zeroCrossing(A[1], B[1]);
-        if (t >= 0 && !((1 - t) * A[2] + t * B[2] < 0)) t = -1.f;
-      }
-      ws.crossingT[e] = t;
-      ws.crossingG[e] = t >= 0 ? float((1 - t) * A[0] + t * B[0]) : 0.f;
-    }
+  detail::crossEdges(geometry, ws.crossings, [&](int a, int b, double& density) {
+    const auto& ghk = ws.functions[anyAux ? 1 + edgeRegion(lights, a, b) : 0].ghk;
+    const auto &A = ghk[a], &B = ghk[b];
+    if (!(A[0] > params.minGradient && B[0] > params.minGradient)) return -1.f;
+    float t = zeroCrossing(A[1], B[1]);
+    if (t >= 0 && !((1 - t) * A[2] + t * B[2] < 0)) t = -1.f;
+    density = (1 - t) * A[0] + t * B[0];
+    return t;
   });
-
-  lap(ws.timings.crossings);
-  EdgeCrossings crossings{std::move(ws.crossingT), std::move(ws.crossingG)};
-  LineSet out;
-  out.type = LineType::Pel;
-  out.lines = traceEdgeCrossings(geometry, crossings, &params.threshold, &out.threshold, &out.candidates, &ws.trace);
-  lap(ws.timings.tracing);
-  ws.crossingT = std::move(crossings.t);
-  ws.crossingG = std::move(crossings.gradientMagnitude);
+  lap(timings.crossings);
+  LineSet out = lineSetOf(LineType::Pel, traceEdgeCrossings(geometry, ws.crossings, params.threshold, &ws.trace));
+  lap(timings.tracing);
   return out;
 }
 

@@ -71,10 +71,7 @@ LineSet extremalLines(const Geometry& geometry, const RidgeParameters& params, d
     strong = k >= minCurvature;
     return t;
   });
-  LineSet out;
-  out.type = type;
-  out.lines = traceEdgeCrossings(geometry, x, &params.threshold, &out.threshold, &out.candidates);
-  return out;
+  return lineSetOf(type, traceEdgeCrossings(geometry, x, params.threshold));
 }
 
 // Zero set of a per-vertex scalar, strength = length.
@@ -84,10 +81,7 @@ LineSet zeroSet(const Geometry& geometry, const std::vector<double>& value, Line
     density = 1;
     return zeroCrossing(value[a], value[b]);
   });
-  LineSet out;
-  out.type = type;
-  out.lines = traceEdgeCrossings(geometry, x, nullptr, nullptr, &out.candidates);
-  return out;
+  return lineSetOf(type, traceEdgeCrossings(geometry, x));
 }
 }  // namespace
 

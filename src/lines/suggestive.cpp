@@ -119,10 +119,7 @@ EdgeCrossings crossings(const Geometry& geometry, const EdgeRule& rule) {
 }
 
 LineSet trace(const Geometry& geometry, LineType type, const EdgeCrossings& x, const SuggestiveParameters& params) {
-  LineSet out;
-  out.type = type;
-  out.lines = traceEdgeCrossings(geometry, x, &params.threshold, &out.threshold, &out.candidates);
-  return out;
+  return lineSetOf(type, traceEdgeCrossings(geometry, x, params.threshold));
 }
 
 // The suggestive-contour test along the zero set (SPEC 2; DeCarlo et al.
@@ -337,7 +334,7 @@ LineSet radialCurvatureZeros(const Geometry& geometry, const Camera& camera, con
   detail::crossEdges(geometry, x, [&](int a, int b, double&) {
     return valid[a] && valid[b] ? zeroCrossing(zero[a], zero[b]) : -1.f;
   });
-  const std::vector<Polyline> traced = traceEdgeCrossings(geometry, x);
+  const std::vector<Polyline> traced = traceEdgeCrossings(geometry, x).lines;
   // num and n·v at each line vertex: it is the crossing on one edge of its
   // face, the one whose crossing point it is (the tracer places it there).
   const auto& P = geometry.mesh().positions;

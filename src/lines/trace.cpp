@@ -23,6 +23,40 @@ namespace photic {
 
 using detail::parallelFor;
 
+struct TraceWorkspace::Buffers {
+  std::vector<int> kept, slot, chainNode, chainFace, chainStart;
+  std::vector<std::uint8_t> chainClosed, visited;
+  std::vector<LineVertex> vertex;
+  // Per kept crossing: the neighbouring kept crossing through each of its
+  // edge's faces (-1: none) and that face; one record so a walk step is one load.
+  struct Link {
+    int next[2];
+    int face[2];
+    int ownFace;
+  };
+  std::vector<Link> link;
+  std::vector<double> strength;
+};
+
+TraceWorkspace::TraceWorkspace() = default;
+TraceWorkspace::~TraceWorkspace() = default;
+TraceWorkspace::TraceWorkspace(TraceWorkspace&&) noexcept = default;
+TraceWorkspace& TraceWorkspace::operator=(TraceWorkspace&&) noexcept = default;
+
+TraceWorkspace::Buffers& TraceWorkspace::buffers() {
+  if (!buffers_) buffers_ = std::make_unique<Buffers>();
+  return *buffers_;
+}
+
+LineSet lineSetOf(LineType type, TracedLines&& traced) {
+  LineSet out;
+  out.type = type;
+  out.lines = std::move(traced.lines);
+  out.threshold = traced.appliedThreshold;
+  out.candidates = traced.candidates;
+  return out;
+}
+
 namespace {
 // Indices e with t[e] >= 0, in increasing order, and the inverse map
 // slot[e] (-1 when not kept). Blocked count / prefix / fill, so it is
@@ -53,11 +87,10 @@ void compactKept(const std::vector<float>& t, std::vector<int>& kept, std::vecto
 }
 }  // namespace
 
-std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCrossings& crossings,
-                                         const StrengthThreshold* threshold, double* appliedThreshold,
-                                         std::size_t* candidateCount, TraceWorkspace* workspace) {
+TracedLines traceEdgeCrossings(const Geometry& geometry, const EdgeCrossings& crossings,
+                               const std::optional<StrengthThreshold>& threshold, TraceWorkspace* workspace) {
   TraceWorkspace local;
-  TraceWorkspace& ws = workspace ? *workspace : local;
+  TraceWorkspace::Buffers& ws = (workspace ? *workspace : local).buffers();
   const auto& topo = geometry.topology();
   const auto& P = geometry.mesh().positions;
   const auto& N = geometry.vertexNormals();
@@ -81,7 +114,7 @@ std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCro
     v.position = (1 - t) * P[ev[0]] + t * P[ev[1]];
     v.normal = normalized((1 - t) * N[ev[0]] + t * N[ev[1]]);
     v.gradientMagnitude = crossings.gradientMagnitude[e];
-    TraceWorkspace::Link& L = link[i];
+    TraceWorkspace::Buffers::Link& L = link[i];
     L.ownFace = topo.edgeFaces[e][0];
     for (int s = 0; s < 2; ++s) {
       const int f = topo.edgeFaces[e][s];
@@ -120,7 +153,7 @@ std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCro
     int i = start, prevFace = cameFromFace;
     for (;;) {
       visited[i] = 1;
-      const TraceWorkspace::Link& L = link[i];
+      const TraceWorkspace::Buffers::Link& L = link[i];
       const int s = (L.next[0] >= 0 && L.face[0] != prevFace) ? 0 : (L.next[1] >= 0 && L.face[1] != prevFace) ? 1 : -1;
       chainNode.push_back(i);
       chainFace.push_back(s >= 0 ? L.face[s] : (prevFace >= 0 ? prevFace : L.ownFace));
@@ -160,14 +193,16 @@ std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCro
     if (chainClosed[c] && n > 2) s += piece(n - 1, 0);
     strength[c] = s;
   });
+  TracedLines out;
   const double cut = threshold ? resolveThreshold(*threshold, strength) : 0.0;
-  if (appliedThreshold) *appliedThreshold = threshold ? cut : 0.0;
-  if (candidateCount) *candidateCount = C;
+  out.appliedThreshold = cut;
+  out.candidates = C;
 
   // Kept chains get consecutive output slots (a prefix count keeps the order).
   std::vector<int> outSlot(C + 1, 0);
   for (std::size_t c = 0; c < C; ++c) outSlot[c + 1] = outSlot[c] + int(!threshold || strength[c] >= cut);
-  std::vector<Polyline> lines(outSlot[C]);
+  std::vector<Polyline>& lines = out.lines;
+  lines.resize(outSlot[C]);
   parallelFor(C, 64, [&](std::size_t c) {
     if (outSlot[c + 1] == outSlot[c]) return;
     Polyline& line = lines[outSlot[c]];
@@ -187,7 +222,7 @@ std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCro
   // A chain can shrink below two vertices only when all its crossings coincide.
   lines.erase(std::remove_if(lines.begin(), lines.end(), [](const Polyline& l) { return l.vertices.size() < 2; }),
               lines.end());
-  return lines;
+  return out;
 }
 
 }  // namespace photic

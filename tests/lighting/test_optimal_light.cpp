@@ -294,7 +294,7 @@ std::vector<Polyline> naiveSwitchLines(const Geometry& G, const AuxiliaryLight& 
       X.gradientMagnitude[e] = float((1 - t) * F.g[a] + t * F.g[b]);
     }
   }
-  return traceEdgeCrossings(G, X, &threshold);
+  return traceEdgeCrossings(G, X, threshold).lines;
 }
 }  // namespace
 

@@ -27,6 +27,7 @@
 #pragma once
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "photic/lighting/lights.h"
@@ -36,19 +37,7 @@ namespace photic {
 class Geometry;
 
 namespace detail {
-// What E needs of a region: the region (sorted, unique), its 1-ring closure
-// (the columns of its gradient-operator rows) with positions and normals, and
-// per region vertex i its operator row renumbered onto closure indices,
-// rowStart[i] .. rowStart[i+1], and its area A_i.
-struct RegionStencil {
-  std::vector<int> region;
-  std::vector<Vec3> closurePosition, closureNormal;
-  std::vector<int> rowStart, column;
-  std::vector<double> coefficient;  // (cu, cw) interleaved, as VertexGradientOperator
-  std::vector<double> area;
-  // Σ_i A_i |∇f_i|² for f = the light on the closure; `f` is scratch.
-  double energy(const AuxiliaryLight& light, std::vector<double>& f) const;
-};
+struct RegionStencil;  // what E needs of a region; src/lighting/optimal_light.cpp
 }  // namespace detail
 
 enum class LightGoal {
@@ -131,7 +120,7 @@ class OptimalLightProblem {
   OptimalLightProblem(const Geometry& geometry, std::vector<int> region, AuxiliaryLight::Type type, LightGoal goal,
                       const OptimizeOptions& options = {});
 
-  const std::vector<int>& region() const { return stencil_.region; }
+  const std::vector<int>& region() const;
   Vec3 centroid() const { return centroid_; }
   Vec3 meanNormal() const { return meanNormal_; }
   double regionRadius() const { return regionRadius_; }
@@ -170,7 +159,7 @@ class OptimalLightProblem {
   AuxiliaryLight withCutoff(AuxiliaryLight light) const;
 
   const Geometry& geometry_;
-  detail::RegionStencil stencil_;
+  std::shared_ptr<const detail::RegionStencil> stencil_;  // shared by copies: it never changes
   AuxiliaryLight::Type type_;
   LightGoal goal_;
   OptimizeOptions options_;

@@ -2,7 +2,6 @@
 // illumination along its own gradient direction is a maximum,
 //   D_w |∇f| = 0  and  D_w D_w |∇f| < 0,   w = ∇f / |∇f|.
 #pragma once
-#include <array>
 #include <memory>
 #include <vector>
 
@@ -10,7 +9,6 @@
 #include "photic/lighting/illumination.h"
 #include "photic/lines/LineSet.h"
 #include "photic/lines/strength.h"
-#include "photic/lines/trace.h"
 
 namespace photic {
 
@@ -30,19 +28,28 @@ struct PelFields {
   std::vector<double> wu, ww;  // w = ∇f/|∇f| in the vertex frame (0 where undefined)
   std::vector<double> h;    // D_w |∇f|
   std::vector<double> k;    // D_w D_w |∇f|
-  std::vector<std::array<double, 3>> ghk;  // (g, h, k) together, for the edge pass
 };
 
-// Scratch buffers reused from frame to frame (no allocation in steady state).
-struct PelWorkspace {
-  std::vector<PelFields> fields;  // [0] main light, [1 + L] auxiliary light L
-  std::vector<double> scratchU, scratchW;
-  std::vector<float> crossingT, crossingG;
-  TraceWorkspace trace;
+// Buffers reused from frame to frame (no allocation in steady state), and
+// the last frame's timings. The buffers are opaque (src/lines/pel.cpp); they
+// are made on first use, and the workspace moves, never copies.
+class PelWorkspace {
+ public:
+  PelWorkspace();
+  ~PelWorkspace();
+  PelWorkspace(PelWorkspace&&) noexcept;
+  PelWorkspace& operator=(PelWorkspace&&) noexcept;
+
   // Milliseconds spent in each step of the last frame (for --stats and profiling).
   struct Timings {
     double illumination = 0, derivatives = 0, crossings = 0, tracing = 0;
   } timings;
+
+  struct Buffers;  // defined in src/lines/pel.cpp
+  Buffers& buffers();
+
+ private:
+  std::unique_ptr<Buffers> buffers_;
 };
 
 // One frame: evaluates f for the main light everywhere and for each auxiliary

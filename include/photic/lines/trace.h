@@ -1,8 +1,9 @@
 // Zero-crossing tracing shared by every line type that is the zero set of a
 // per-vertex scalar (PELs, smooth contours, ...). SPEC 1.4 steps 5–6.
 #pragma once
-#include <array>
-#include <cstdint>
+#include <cstddef>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "photic/lines/LineSet.h"
@@ -31,20 +32,29 @@ inline float zeroCrossing(double a, double b) {
 
 // Buffers the tracer reuses from frame to frame, so that a steady stream of
 // frames allocates nothing large (fresh memory is costly: every page must be
-// faulted in). Opaque to callers.
-struct TraceWorkspace {
-  std::vector<int> kept, slot, chainNode, chainFace, chainStart;
-  std::vector<std::uint8_t> chainClosed, visited;
-  std::vector<LineVertex> vertex;
-  // Per kept crossing: the neighbouring kept crossing through each of its
-  // edge's faces (-1: none) and that face; one record so a walk step is one load.
-  struct Link {
-    int next[2];
-    int face[2];
-    int ownFace;
-  };
-  std::vector<Link> link;
-  std::vector<double> strength;
+// faulted in). Opaque: what it holds is the tracer's own business
+// (src/lines/trace.cpp); it is made on first use and moves, never copies.
+class TraceWorkspace {
+ public:
+  TraceWorkspace();
+  ~TraceWorkspace();
+  TraceWorkspace(TraceWorkspace&&) noexcept;
+  TraceWorkspace& operator=(TraceWorkspace&&) noexcept;
+
+  struct Buffers;  // defined in src/lines/trace.cpp
+  Buffers& buffers();
+
+ private:
+  std::unique_ptr<Buffers> buffers_;
+};
+
+// What one trace found: the polylines that passed the threshold, the
+// absolute strength that was applied (0 without a threshold) and how many
+// chains there were before it.
+struct TracedLines {
+  std::vector<Polyline> lines;
+  double appliedThreshold = 0;
+  std::size_t candidates = 0;
 };
 
 // Joins the two kept crossings of every face that has exactly two into a
@@ -53,11 +63,12 @@ struct TraceWorkspace {
 // everything else becomes closed loops. Deterministic: the result depends only
 // on the inputs, never on thread count. Every polyline's strength is set
 // (strength.h); with a threshold, lines below it are dropped before they are
-// built, the absolute value applied is stored in *appliedThreshold and the
-// number of chains found before thresholding in *candidates.
-std::vector<Polyline> traceEdgeCrossings(const Geometry& geometry, const EdgeCrossings& crossings,
-                                         const StrengthThreshold* threshold = nullptr,
-                                         double* appliedThreshold = nullptr, std::size_t* candidates = nullptr,
-                                         TraceWorkspace* workspace = nullptr);
+// built (SPEC 1.4 step 7). `workspace` may be null.
+TracedLines traceEdgeCrossings(const Geometry& geometry, const EdgeCrossings& crossings,
+                               const std::optional<StrengthThreshold>& threshold = std::nullopt,
+                               TraceWorkspace* workspace = nullptr);
+
+// The line set of one type made of a trace (lines, applied threshold, candidates).
+LineSet lineSetOf(LineType type, TracedLines&& traced);
 
 }  // namespace photic

@@ -1,5 +1,6 @@
 // Projector::rayThrough is the inverse of toPixel: every point on the ray of a
-// pixel projects back onto that pixel, for both projections.
+// pixel projects back onto that pixel, for both projections; Projector::camera()
+// hands back the camera it was built from.
 #include <gtest/gtest.h>
 
 #include "photic/core/Camera.h"
@@ -37,4 +38,16 @@ TEST(CameraRay, OrthographicRaysAreParallelToTheViewAxis) {
   expectInverse(c);
   const Projector p(c, 640, 480);
   EXPECT_NEAR(dot(p.rayThrough({5, 400}).direction, c.forward()), 1.0, 1e-12);
+}
+
+// output/ decides the near-plane cut by the projection it reads back here.
+TEST(CameraRay, ProjectorHandsBackItsCamera) {
+  Camera c = orbitCamera({0.5, 0, 0}, 10, 5, 2.0, 25);
+  EXPECT_TRUE(Projector(c, 64, 32).camera().isPerspective());
+  c.projection = Camera::Projection::Orthographic;
+  const Projector p(c, 64, 32);
+  EXPECT_FALSE(p.camera().isPerspective());
+  EXPECT_EQ(p.camera().eye, c.eye);
+  EXPECT_EQ(p.camera().target, c.target);
+  EXPECT_EQ(p.camera().orthoHeight, c.orthoHeight);
 }

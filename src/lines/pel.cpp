@@ -27,16 +27,6 @@ struct PelWorkspace::Buffers {
   TraceWorkspace trace;
 };
 
-PelWorkspace::PelWorkspace() = default;
-PelWorkspace::~PelWorkspace() = default;
-PelWorkspace::PelWorkspace(PelWorkspace&&) noexcept = default;
-PelWorkspace& PelWorkspace::operator=(PelWorkspace&&) noexcept = default;
-
-PelWorkspace::Buffers& PelWorkspace::buffers() {
-  if (!buffers_) buffers_ = std::make_unique<Buffers>();
-  return *buffers_;
-}
-
 namespace {
 // Runs body(v) for every v in `rows` (or 0..V when rows is null), in parallel.
 template <class F>
@@ -106,7 +96,7 @@ LineSet photicExtremumLines(const Geometry& geometry, const PreparedLights& ligh
                             const PelParameters& params, PelWorkspace* workspace) {
   PelWorkspace local;
   PelWorkspace& frame = workspace ? *workspace : local;
-  PelWorkspace::Buffers& ws = frame.buffers();
+  PelWorkspace::Buffers& ws = frame.buffers.get();
   PelWorkspace::Timings& timings = frame.timings;
   const std::size_t V = geometry.vertexCount();
   const auto& P = geometry.mesh().positions;

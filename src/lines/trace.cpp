@@ -38,16 +38,6 @@ struct TraceWorkspace::Buffers {
   std::vector<double> strength;
 };
 
-TraceWorkspace::TraceWorkspace() = default;
-TraceWorkspace::~TraceWorkspace() = default;
-TraceWorkspace::TraceWorkspace(TraceWorkspace&&) noexcept = default;
-TraceWorkspace& TraceWorkspace::operator=(TraceWorkspace&&) noexcept = default;
-
-TraceWorkspace::Buffers& TraceWorkspace::buffers() {
-  if (!buffers_) buffers_ = std::make_unique<Buffers>();
-  return *buffers_;
-}
-
 LineSet lineSetOf(LineType type, TracedLines&& traced) {
   LineSet out;
   out.type = type;
@@ -90,7 +80,7 @@ void compactKept(const std::vector<float>& t, std::vector<int>& kept, std::vecto
 TracedLines traceEdgeCrossings(const Geometry& geometry, const EdgeCrossings& crossings,
                                const std::optional<StrengthThreshold>& threshold, TraceWorkspace* workspace) {
   TraceWorkspace local;
-  TraceWorkspace::Buffers& ws = (workspace ? *workspace : local).buffers();
+  TraceWorkspace::Buffers& ws = (workspace ? *workspace : local).buffers.get();
   const auto& topo = geometry.topology();
   const auto& P = geometry.mesh().positions;
   const auto& N = geometry.vertexNormals();

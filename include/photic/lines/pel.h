@@ -2,10 +2,10 @@
 // illumination along its own gradient direction is a maximum,
 //   D_w |∇f| = 0  and  D_w D_w |∇f| < 0,   w = ∇f / |∇f|.
 #pragma once
-#include <memory>
 #include <vector>
 
 #include "photic/core/Camera.h"
+#include "photic/core/scratch.h"
 #include "photic/lighting/illumination.h"
 #include "photic/lines/LineSet.h"
 #include "photic/lines/strength.h"
@@ -33,23 +33,14 @@ struct PelFields {
 // Buffers reused from frame to frame (no allocation in steady state), and
 // the last frame's timings. The buffers are opaque (src/lines/pel.cpp); they
 // are made on first use, and the workspace moves, never copies.
-class PelWorkspace {
- public:
-  PelWorkspace();
-  ~PelWorkspace();
-  PelWorkspace(PelWorkspace&&) noexcept;
-  PelWorkspace& operator=(PelWorkspace&&) noexcept;
-
+struct PelWorkspace {
   // Milliseconds spent in each step of the last frame (for --stats and profiling).
   struct Timings {
     double illumination = 0, derivatives = 0, crossings = 0, tracing = 0;
   } timings;
 
   struct Buffers;  // defined in src/lines/pel.cpp
-  Buffers& buffers();
-
- private:
-  std::unique_ptr<Buffers> buffers_;
+  Scratch<Buffers> buffers;
 };
 
 // One frame: evaluates f for the main light everywhere and for each auxiliary

@@ -2,10 +2,10 @@
 // per-vertex scalar (PELs, smooth contours, ...). SPEC 1.4 steps 5–6.
 #pragma once
 #include <cstddef>
-#include <memory>
 #include <optional>
 #include <vector>
 
+#include "photic/core/scratch.h"
 #include "photic/lines/LineSet.h"
 #include "photic/lines/strength.h"
 
@@ -34,18 +34,9 @@ inline float zeroCrossing(double a, double b) {
 // frames allocates nothing large (fresh memory is costly: every page must be
 // faulted in). Opaque: what it holds is the tracer's own business
 // (src/lines/trace.cpp); it is made on first use and moves, never copies.
-class TraceWorkspace {
- public:
-  TraceWorkspace();
-  ~TraceWorkspace();
-  TraceWorkspace(TraceWorkspace&&) noexcept;
-  TraceWorkspace& operator=(TraceWorkspace&&) noexcept;
-
+struct TraceWorkspace {
   struct Buffers;  // defined in src/lines/trace.cpp
-  Buffers& buffers();
-
- private:
-  std::unique_ptr<Buffers> buffers_;
+  Scratch<Buffers> buffers;
 };
 
 // What one trace found: the polylines that passed the threshold, the

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "photic/core/vec.h"
-#include "photic/lighting/Camera.h"
+#include "photic/core/Camera.h"
 #include "photic/lighting/lights.h"
 #include "photic/lines/LineSet.h"
 #include "photic/lines/extract.h"

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "photic/lighting/Camera.h"
+#include "photic/core/Camera.h"
 #include "photic/lines/LineSet.h"
 #include "photic/mesh/TriMesh.h"
 #include "photic/output/Drawing.h"

@@ -23,7 +23,7 @@ namespace {
 struct Pieces {
   std::vector<Polyline> visible;
   std::vector<Polyline> hidden;
-  std::vector<PieceOrigin> visibleOrigin, hiddenOrigin;  // arc lengths only; depth is added at the end
+  std::vector<PieceSource> visibleSource, hiddenSource;
 };
 
 // The split vertex at parameter t on the segment a→b. The normal is
@@ -54,15 +54,6 @@ class LineSplitter {
 
     vis_.resize(n);
     tester_.visible(v, camera_, test_, vis_);
-    // Arc length of each source vertex; a loop's closing segment ends at `loop`.
-    arc_.resize(n);
-    arc_[0] = 0;
-    for (std::size_t i = 1; i < n; ++i) arc_[i] = arc_[i - 1] + norm(v[i].position - v[i - 1].position);
-    const double loop = arc_[n - 1] + norm(v[0].position - v[n - 1].position);
-    auto arcAt = [&](std::size_t i, double t) {  // on segment i → i+1 (mod n)
-      const std::size_t next = (i + 1) % n;
-      return arc_[i] + t * ((next == 0 ? loop : arc_[next]) - arc_[i]);
-    };
 
     const std::size_t segments = line.closed ? n : n - 1;
     std::size_t firstChange = segments;
@@ -75,63 +66,70 @@ class LineSplitter {
       // One visibility along the whole line: it is kept as it is, and a loop
       // stays closed.
       (vis_[0] ? out.visible : out.hidden).push_back(line);
-      (vis_[0] ? out.visibleOrigin : out.hiddenOrigin).push_back({source, arc_, {}});
+      (vis_[0] ? out.visibleSource : out.hiddenSource).push_back({source, 0.0});
       return;
     }
 
+    // Arc length of each source vertex, for where the pieces start; a loop's
+    // closing segment ends at `loop`.
+    arc_.resize(n);
+    arc_[0] = 0;
+    for (std::size_t i = 1; i < n; ++i) arc_[i] = arc_[i - 1] + norm(v[i].position - v[i - 1].position);
+    const double loop = arc_[n - 1] + norm(v[0].position - v[n - 1].position);
+    auto arcAt = [&](std::size_t i, double t) {  // on segment i → i+1 (mod n)
+      const std::size_t next = (i + 1) % n;
+      return arc_[i] + t * ((next == 0 ? loop : arc_[next]) - arc_[i]);
+    };
+
     Polyline piece;
     piece.strength = line.strength;
-    PieceOrigin origin{source, {}, {}};
-    auto add = [&](const LineVertex& x, double s) {
-      piece.vertices.push_back(x);
-      origin.arcLength.push_back(s);
-    };
-    auto emit = [&](bool visible) {
+    double start = 0;
+    auto emit = [&](bool visible, double nextStart) {
       if (piece.vertices.size() >= 2) {
         (visible ? out.visible : out.hidden).push_back(piece);
-        (visible ? out.visibleOrigin : out.hiddenOrigin).push_back(origin);
+        (visible ? out.visibleSource : out.hiddenSource).push_back({source, start});
       }
       piece.vertices.clear();
-      origin.arcLength.clear();
+      start = nextStart;
     };
 
     if (!line.closed) {
-      add(v[0], 0);
+      piece.vertices.push_back(v[0]);
       for (std::size_t i = 0; i + 1 < n; ++i) {
         if (vis_[i] != vis_[i + 1]) {
           const auto [x, t] = splitVertex(v[i], v[i + 1], vis_[i] != 0);
-          add(x, arcAt(i, t));
-          emit(vis_[i] != 0);
-          add(x, arcAt(i, t));
+          piece.vertices.push_back(x);
+          emit(vis_[i] != 0, arcAt(i, t));
+          piece.vertices.push_back(x);
         }
-        add(v[i + 1], arc_[i + 1]);
+        piece.vertices.push_back(v[i + 1]);
       }
-      emit(vis_[n - 1] != 0);
+      emit(vis_[n - 1] != 0, 0);
       return;
     }
 
     // A loop is rotated to begin at its first visibility change, so every
     // piece is bounded by changes and the last piece ends where the first
     // began; walking all n segments from there returns to that split vertex.
-    // Vertices reached after passing the source's first vertex count on past
-    // the loop's length, so arc length increases along every piece.
+    // A piece starting after the walk passed the source's first vertex
+    // starts past the loop's length (PieceOrigin).
     const std::size_t k = firstChange;
-    const auto [start, tStart] = splitVertex(v[k], v[(k + 1) % n], vis_[k] != 0);
-    add(start, arcAt(k, tStart));
+    const auto [first, tFirst] = splitVertex(v[k], v[(k + 1) % n], vis_[k] != 0);
+    start = arcAt(k, tFirst);
+    piece.vertices.push_back(first);
     for (std::size_t j = 1; j <= n; ++j) {
       const std::size_t i = (k + j) % n;
       const std::size_t next = (i + 1) % n;
-      const double wrap = i <= k ? loop : 0;
-      add(v[i], arc_[i] + wrap);
+      piece.vertices.push_back(v[i]);
       if (vis_[i] != vis_[next]) {
         if (i == k) {
-          add(start, arcAt(k, tStart) + loop);
-          emit(vis_[i] != 0);
+          piece.vertices.push_back(first);
+          emit(vis_[i] != 0, 0);
         } else {
           const auto [x, t] = splitVertex(v[i], v[next], vis_[i] != 0);
-          add(x, arcAt(i, t) + wrap);
-          emit(vis_[i] != 0);
-          add(x, arcAt(i, t) + wrap);
+          piece.vertices.push_back(x);
+          emit(vis_[i] != 0, arcAt(i, t) + (i < k ? loop : 0));
+          piece.vertices.push_back(x);
         }
       }
     }
@@ -208,6 +206,22 @@ double viewDepth(const Camera& camera, Vec3 p) {
   return camera.isPerspective() ? norm(p - camera.eye) : dot(p - camera.eye, camera.forward());
 }
 
+PieceOrigin pieceOrigin(const Polyline& piece, const PieceSource& source, const Camera& camera) {
+  PieceOrigin o{source.source, {}, {}};
+  const auto& v = piece.vertices;
+  o.arcLength.reserve(v.size());
+  o.depth.reserve(v.size());
+  double s = source.startArcLength;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    // A piece's vertices are source vertices and split points on the source's
+    // segments, so its own segment lengths add up to the source's arc length.
+    if (i > 0) s += norm(v[i].position - v[i - 1].position);
+    o.arcLength.push_back(s);
+    o.depth.push_back(viewDepth(camera, v[i].position));
+  }
+  return o;
+}
+
 VisibleLines splitByVisibility(const LineSet& lines, const OcclusionTester& tester, const Camera& camera,
                                double meanEdgeLength, const VisibilityParameters& params,
                                const std::vector<Vec3>* vertexNormals) {
@@ -238,23 +252,14 @@ VisibleLines splitByVisibility(const LineSet& lines, const OcclusionTester& test
   }
   result.visible.reserve(nv);
   result.hidden.reserve(nh);
-  result.visibleOrigin.reserve(nv);
-  result.hiddenOrigin.reserve(nh);
+  result.visibleSource.reserve(nv);
+  result.hiddenSource.reserve(nh);
   for (auto& p : perLine) {
     for (auto& l : p.visible) result.visible.push_back(std::move(l));
     for (auto& l : p.hidden) result.hidden.push_back(std::move(l));
-    for (auto& o : p.visibleOrigin) result.visibleOrigin.push_back(std::move(o));
-    for (auto& o : p.hiddenOrigin) result.hiddenOrigin.push_back(std::move(o));
+    result.visibleSource.insert(result.visibleSource.end(), p.visibleSource.begin(), p.visibleSource.end());
+    result.hiddenSource.insert(result.hiddenSource.end(), p.hiddenSource.begin(), p.hiddenSource.end());
   }
-  auto addDepth = [&](const std::vector<Polyline>& pieces, std::vector<PieceOrigin>& origins) {
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
-      std::vector<double>& d = origins[i].depth;
-      d.reserve(pieces[i].vertices.size());
-      for (const LineVertex& x : pieces[i].vertices) d.push_back(viewDepth(camera, x.position));
-    }
-  };
-  addDepth(result.visible, result.visibleOrigin);
-  addDepth(result.hidden, result.hiddenOrigin);
   return result;
 }
 

@@ -45,11 +45,11 @@ Vec3 pointAt(const Polyline& line, double s) {
 }
 
 void expectOrigins(const Frame& frame, const FrameLines& fl, const std::vector<Polyline>& pieces,
-                   const std::vector<PieceOrigin>& origins, double& checked) {
-  ASSERT_EQ(pieces.size(), origins.size()) << toString(fl.type);
+                   const std::vector<PieceSource>& sources, double& checked, std::size_t& pastTheLoopStart) {
+  ASSERT_EQ(pieces.size(), sources.size()) << toString(fl.type);
   const double scale = 1e-9;  // working space: the unit sphere
   for (std::size_t i = 0; i < pieces.size(); ++i) {
-    const PieceOrigin& o = origins[i];
+    const PieceOrigin o = pieceOrigin(pieces[i], sources[i], frame.camera);
     ASSERT_LT(o.source, fl.lines->lines.size());
     const Polyline& source = fl.lines->lines[o.source];
     const auto& v = pieces[i].vertices;
@@ -64,6 +64,7 @@ void expectOrigins(const Frame& frame, const FrameLines& fl, const std::vector<P
       EXPECT_NEAR(o.depth[k], norm(v[k].position - frame.camera.eye), scale);
       ++checked;
     }
+    if (source.closed && o.arcLength.back() > polylineLength(source)) ++pastTheLoopStart;
   }
 }
 
@@ -78,13 +79,8 @@ TEST(Frame, PiecesKnowTheirSourceArcLengthAndDepth) {
   double checked = 0;
   std::size_t splitLoops = 0;
   for (const FrameLines& fl : r.frame->lines) {
-    expectOrigins(*r.frame, fl, fl.split->visible, fl.split->visibleOrigin, checked);
-    expectOrigins(*r.frame, fl, fl.split->hidden, fl.split->hiddenOrigin, checked);
-    for (const auto* origins : {&fl.split->visibleOrigin, &fl.split->hiddenOrigin})
-      for (const PieceOrigin& o : *origins)
-        if (fl.lines->lines[o.source].closed && !o.arcLength.empty() &&
-            o.arcLength.back() > polylineLength(fl.lines->lines[o.source]))
-          ++splitLoops;
+    expectOrigins(*r.frame, fl, fl.split->visible, fl.split->visibleSource, checked, splitLoops);
+    expectOrigins(*r.frame, fl, fl.split->hidden, fl.split->hiddenSource, checked, splitLoops);
   }
   EXPECT_GT(checked, 1000);
   // Pieces of loops that run past the loop's first vertex are covered above.

@@ -114,33 +114,43 @@ struct VisibilityParameters {
 
 // Where a visible or hidden piece comes from, so that later stages (chaining,
 // resampling, weighting strokes) need not go back to 3D: the index of its
-// source polyline in the LineSet, and per piece vertex the arc length along
-// that source (working space, from the source's first vertex; increasing
-// along the piece; on a closed source a piece that runs past the first vertex
-// continues beyond the loop's length, so take it modulo that length for the
-// position) and the depth, the view distance (perspective: to the eye;
-// orthographic: along the viewing axis from the eye's plane).
-struct PieceOrigin {
+// source polyline in the LineSet and the arc length along that source
+// (working space, from the source's first vertex) at the piece's first
+// vertex. Per-vertex arc lengths and depths follow exactly from these and the
+// piece (pieceOrigin below); splitByVisibility does not store them, as
+// filling two arrays per piece cost 40-70 % of its time (docs/performance.md).
+struct PieceSource {
   std::size_t source = 0;
-  std::vector<double> arcLength;
-  std::vector<double> depth;
+  double startArcLength = 0;
 };
 
 struct VisibleLines {
   LineType type = LineType::Pel;
   std::vector<Polyline> visible;
   std::vector<Polyline> hidden;
-  // Parallel to visible and hidden: origin[i] describes piece i.
-  std::vector<PieceOrigin> visibleOrigin;
-  std::vector<PieceOrigin> hiddenOrigin;
+  // Parallel to visible and hidden: source[i] describes piece i.
+  std::vector<PieceSource> visibleSource;
+  std::vector<PieceSource> hiddenSource;
 };
 
-// The view distance of p (PieceOrigin::depth).
+// A piece's per-vertex arc length along its source (increasing along the
+// piece; on a closed source a piece that runs past the source's first vertex
+// continues beyond the loop's length, so take it modulo that length for the
+// position) and depth, the view distance (viewDepth).
+struct PieceOrigin {
+  std::size_t source = 0;
+  std::vector<double> arcLength;
+  std::vector<double> depth;
+};
+PieceOrigin pieceOrigin(const Polyline& piece, const PieceSource& source, const Camera& camera);
+
+// The view distance of p (PieceOrigin::depth): perspective, to the eye;
+// orthographic, along the viewing axis from the eye's plane.
 double viewDepth(const Camera& camera, Vec3 p);
 
 // Splits every polyline into maximal visible and hidden pieces. Pieces keep the
 // per-vertex attributes (interpolated at split points), the source line's
-// strength and their origin (PieceOrigin). meanEdgeLength is the fallback edge length of samples without a
+// strength and their source (PieceSource). meanEdgeLength is the fallback edge length of samples without a
 // face. Deterministic for any thread count.
 // vertexNormals (the smooth per-vertex normals of the tester's mesh, when
 // given) enable the back-face culling of ridges and valleys (SurfaceTest).

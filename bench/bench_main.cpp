@@ -4,6 +4,7 @@
 // PLY in the system temporary folder, so their precompute includes a real load).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
+#include <tbb/global_control.h>
 
 #include <cstdlib>
 
@@ -14,6 +15,8 @@
 #include <map>
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "photic/core/memory.h"
 #include "photic/geometry/Geometry.h"
@@ -152,6 +155,10 @@ void BM_pel_frame(benchmark::State& state, std::string name) {
   state.counters["tracing_ms"] = sum.tracing / n;
   state.counters["faces"] = double(m.geometry->faceCount());
   state.counters["line_vertices"] = double(vertices);
+  // For the bytes-per-frame estimate (docs/performance.md, issue 8).
+  state.counters["vertices"] = double(m.geometry->vertexCount());
+  state.counters["edges"] = double(m.geometry->topology().edgeCount());
+  state.counters["gradient_entries"] = double(m.geometry->vertexGradient().column.size());
 }
 
 void BM_visibility(benchmark::State& state, std::string name) {
@@ -172,6 +179,35 @@ void BM_contours_frame(benchmark::State& state, std::string name) {
     const LineSet c = smoothContours(*m.geometry, view(frame++, *m.geometry));
     benchmark::DoNotOptimize(c.lines.data());
   }
+}
+
+// What rtsc draws per frame by default: smooth contours and suggestive
+// contours for one orbiting view, each with the scene's default trim.
+void BM_c_sc_frame(benchmark::State& state, std::string name) {
+  Model& m = model(name);
+  LineParameters contours, suggestive;
+  contours.trim = defaultTrim(LineType::Contour);
+  suggestive.trim = defaultTrim(LineType::SuggestiveContour);
+  int frame = 0;
+  std::size_t vertices = 0;
+  for (auto _ : state) {
+    const Camera cam = view(frame++, *m.geometry);
+    const LineSet c = extractLines(LineType::Contour, *m.geometry, m.lights, cam, contours);
+    const LineSet sc = extractLines(LineType::SuggestiveContour, *m.geometry, m.lights, cam, suggestive);
+    vertices = c.vertexCount() + sc.vertexCount();
+    benchmark::DoNotOptimize(c.lines.data());
+    benchmark::DoNotOptimize(sc.lines.data());
+  }
+  state.counters["line_vertices"] = double(vertices);
+}
+
+// A frame benchmark with one worker thread, as photic-render --threads 1 runs
+// (tbb::global_control, scoped to the benchmark), to compare thread for
+// thread with rtsc (issue 8, point 7).
+template <void (*Bench)(benchmark::State&, std::string)>
+void oneThread(benchmark::State& state, std::string name) {
+  const tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+  Bench(state, std::move(name));
 }
 
 // One view-dependent line type per frame through the registry, with the
@@ -266,15 +302,23 @@ constexpr LineType kViewDependent[] = {LineType::SuggestiveContour, LineType::Su
 
 const char* kModels[] = {"bunny", "nefertiti", "bunny_s1", "bunny_s2"};
 
+using Bench = void (*)(benchmark::State&, std::string);
+
+// A frame benchmark as it runs (all threads) and its one-thread variant
+// ("pel_frame/bunny" and "pel_frame_t1/bunny").
+void registerFrame(const std::string& label, Bench all, Bench one, const char* name, double minTime) {
+  for (const auto& [suffix, fn] : {std::pair{"", all}, std::pair{"_t1", one}})
+    benchmark::RegisterBenchmark((label + suffix + "/" + name).c_str(), fn, std::string(name))
+        ->Unit(benchmark::kMillisecond)->MinTime(minTime)->Repetitions(5)->ReportAggregatesOnly(true);
+}
+
 int registerAll() {
   for (const char* name : kModels) {
-    benchmark::RegisterBenchmark((std::string("pel_frame/") + name).c_str(), BM_pel_frame, std::string(name))
-        ->Unit(benchmark::kMillisecond)->MinTime(0.5)->Repetitions(5)->ReportAggregatesOnly(true);
+    registerFrame("pel_frame", BM_pel_frame, oneThread<BM_pel_frame>, name, 0.5);
     benchmark::RegisterBenchmark((std::string("visibility/") + name).c_str(), BM_visibility, std::string(name))
         ->Unit(benchmark::kMillisecond)->MinTime(0.5)->Repetitions(5)->ReportAggregatesOnly(true);
-    benchmark::RegisterBenchmark((std::string("contours_frame/") + name).c_str(), BM_contours_frame,
-                                 std::string(name))
-        ->Unit(benchmark::kMillisecond)->MinTime(0.3)->Repetitions(5)->ReportAggregatesOnly(true);
+    registerFrame("contours_frame", BM_contours_frame, oneThread<BM_contours_frame>, name, 0.3);
+    registerFrame("c_sc_frame", BM_c_sc_frame, oneThread<BM_c_sc_frame>, name, 0.3);
     benchmark::RegisterBenchmark((std::string("occlusion_build/") + name).c_str(), BM_occlusion_build,
                                  std::string(name))
         ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);

@@ -5,6 +5,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -18,18 +19,28 @@ namespace photic {
 
 namespace {
 
-// +1 for each face whose normal faces the viewer at its centroid, -1 else
+// +1 when face f's normal faces the viewer at its centroid, -1 else
 // (N_T · v_p, SPEC 2's test for contours on meshes).
+struct FaceFacing {
+  const std::vector<Vec3>& FN;
+  const std::vector<Vec3>& P;
+  const std::vector<std::array<int, 3>>& faces;
+  const Camera& camera;
+
+  FaceFacing(const Geometry& geometry, const Camera& camera)
+      : FN(geometry.faceNormals()), P(geometry.mesh().positions), faces(geometry.mesh().faces), camera(camera) {}
+  std::int8_t operator()(std::size_t f) const {
+    const Vec3 c = (P[faces[f][0]] + P[faces[f][1]] + P[faces[f][2]]) / 3.0;
+    return dot(FN[f], camera.toViewer(c)) > 0 ? 1 : -1;
+  }
+};
+
+// FaceFacing of every face.
 std::vector<std::int8_t> faceFacing(const Geometry& geometry, const Camera& camera) {
-  const auto& FN = geometry.faceNormals();
-  const auto& P = geometry.mesh().positions;
-  const auto& faces = geometry.mesh().faces;
-  std::vector<std::int8_t> front(faces.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, faces.size(), 8192), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t f = r.begin(); f < r.end(); ++f) {
-      const Vec3 c = (P[faces[f][0]] + P[faces[f][1]] + P[faces[f][2]]) / 3.0;
-      front[f] = dot(FN[f], camera.toViewer(c)) > 0 ? 1 : -1;
-    }
+  const FaceFacing facing(geometry, camera);
+  std::vector<std::int8_t> front(facing.faces.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, front.size(), 8192), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t f = r.begin(); f < r.end(); ++f) front[f] = facing(f);
   });
   return front;
 }
@@ -46,14 +57,17 @@ std::vector<Polyline> creaseContours(const Geometry& geometry, const Camera& cam
     throw ParameterError("contours: crease angle " + std::to_string(degrees) + " is outside (0, 180) degrees");
   const auto& topo = geometry.topology();
   const auto& FN = geometry.faceNormals();
-  const std::vector<std::int8_t> front = faceFacing(geometry, camera);
+  // The crease test (view-independent) first, the facing test only on the
+  // few edges that pass it: facing every face was a third to a half of a
+  // contours frame (docs/performance.md, issue 8).
+  const FaceFacing facing(geometry, camera);
   const double cosine = std::cos(degrees * M_PI / 180);
   std::vector<std::uint8_t> marked(topo.edgeCount());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, marked.size(), 8192), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t e = r.begin(); e < r.end(); ++e) {
       const auto& f = topo.edgeFaces[e];
-      marked[e] = f[1] >= 0 && front[f[0]] != front[f[1]] && squaredNorm(FN[f[0]]) > 0 &&
-                  squaredNorm(FN[f[1]]) > 0 && dot(FN[f[0]], FN[f[1]]) < cosine;
+      marked[e] = f[1] >= 0 && squaredNorm(FN[f[0]]) > 0 && squaredNorm(FN[f[1]]) > 0 &&
+                  dot(FN[f[0]], FN[f[1]]) < cosine && facing(f[0]) != facing(f[1]);
     }
   });
   // Chains of marked edges carry alongEdge on every vertex (edge_chains.cpp).

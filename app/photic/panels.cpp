@@ -114,7 +114,9 @@ void lineTypeRow(Ui& ui, AppState& state, LineType type) {
   colourSwatch(ui, state, type, false);
   ImGui::TableNextColumn();
   bool on = settings.enabled;
-  if (ImGui::Checkbox(toString(type).c_str(), &on)) guard(state.feedback, [&] { setLineEnabled(state, type, on); });
+  // The label for people, the scene-file name as the widget's id (scripts and tooltips use the name).
+  const std::string checkbox = std::string(lineTypeInfo(type).label) + "##" + toString(type);
+  if (ImGui::Checkbox(checkbox.c_str(), &on)) guard(state.feedback, [&] { setLineEnabled(state, type, on); });
   ImGui::TableNextColumn();
   if (const LineTypeStats* s = statsOf(state.view, type)) {
     ImGui::TextDisabled("%zu", s->visiblePieces);
@@ -127,7 +129,7 @@ void lineTypeRow(Ui& ui, AppState& state, LineType type) {
   if (ui.openLineSettings == index) ui.openLineSettings = -1;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: width, threshold and more", toString(type).c_str());
   if (ImGui::BeginPopup("settings")) {
-    ImGui::TextUnformatted(toString(type).c_str());
+    ImGui::TextUnformatted(lineTypeInfo(type).label);
     ImGui::Separator();
     lineStyleWidgets(ui, state, type, false);
     if (state.document.scene().output.hiddenLines) lineStyleWidgets(ui, state, type, true);

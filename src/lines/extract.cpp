@@ -195,16 +195,29 @@ const LineTypeInfo& lineTypeInfo(LineType type) {
   throw ParameterError("line type " + std::to_string(int(type)) + " cannot be drawn yet");
 }
 
-bool hasTrim(LineType type) { return find(type) && find(type)->trimMeaning; }
+bool hasTrim(LineType type) {
+  const LineTypeInfo* info = find(type);
+  return info && info->trimMeaning;
+}
 double defaultTrim(LineType type) { return hasTrim(type) ? find(type)->trim : 0.0; }
 const char* trimMeaning(LineType type) { return hasTrim(type) ? find(type)->trimMeaning : ""; }
 
 std::span<const LineType> availableLineTypes() { return registry().types; }
 bool isAvailable(LineType type) { return find(type) != nullptr; }
 
-bool liesOnVisibilityBoundary(LineType type) { return find(type) && find(type)->onVisibilityBoundary; }
-bool readsCamera(LineType type) { return !find(type) || find(type)->readsCamera; }
-bool readsLights(LineType type) { return find(type) && find(type)->readsLights; }
+// A type outside the table reads everything (the safe answer for a cache).
+bool liesOnVisibilityBoundary(LineType type) {
+  const LineTypeInfo* info = find(type);
+  return info && info->onVisibilityBoundary;
+}
+bool readsCamera(LineType type) {
+  const LineTypeInfo* info = find(type);
+  return !info || info->readsCamera;
+}
+bool readsLights(LineType type) {
+  const LineTypeInfo* info = find(type);
+  return !info || info->readsLights;
+}
 
 LineSet extractLines(LineType type, const Geometry& geometry, const PreparedLights& lights, const Camera& camera,
                      const LineParameters& params, PelWorkspace* pel) {

@@ -1,11 +1,9 @@
 #include "photic/scene/pipeline.h"
 
-#include "photic/render/shading.h"
-
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <optional>

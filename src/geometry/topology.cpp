@@ -103,6 +103,24 @@ MeshTopology buildTopology(const TriMesh& mesh) {
       if (ef[0] < 0) ef[0] = f;
       else if (ef[1] < 0) ef[1] = f;
     }
+  t.edgeWings.resize(E);
+  parallelFor(std::size_t(E), 4096, [&](std::size_t e) {
+    for (int s = 0; s < 2; ++s) {
+      const int f = t.edgeFaces[e][s];
+      int* w = &t.edgeWings[e][2 * s];
+      w[0] = w[1] = -1;
+      if (f < 0) continue;
+      // Skip e's first occurrence only, so a face that lists e twice
+      // (degenerate input) still reads as it does through faceEdges.
+      int n = 0;
+      bool skipped = false;
+      for (int j = 0; j < 3; ++j) {
+        const int o = t.faceEdges[f][j];
+        if (o == int(e) && !skipped) skipped = true;
+        else if (n < 2) w[n++] = o;
+      }
+    }
+  });
   t.boundaryVertex.assign(V, 0);
   for (int e = 0; e < E; ++e)
     if (t.edgeFaces[e][1] < 0) t.boundaryVertex[t.edgeVertices[e][0]] = t.boundaryVertex[t.edgeVertices[e][1]] = 1;

@@ -1,32 +1,44 @@
 // Chaining kept edge crossings into polylines (SPEC 1.4 step 6).
 //
 // Tracing is the one inherently sequential step of a frame, so everything
-// that touches the big mesh arrays runs in parallel first: compacting the
-// kept edges, their attributes, and each kept edge's two neighbours along the
-// curve. The sequential walk then only follows a compact neighbour table, and
+// that touches the big mesh arrays runs in parallel first: finding the kept
+// edges, their points, and each kept edge's two neighbours along the curve.
+// The sequential walk then only follows a compact neighbour table, and
 // strengths and polylines are built in parallel again, one slot per chain.
+//
+// Which edges are kept is a bit per edge with a running count per 64-bit
+// word, so "is edge o kept, and which kept crossing is it" is a popcount in a
+// table of E/8 + E/16 bytes that stays in cache, where a slot per edge
+// (4 bytes each) did not (docs/performance.md, issue 8).
 #include "photic/lines/trace.h"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
-#include "../core/parallel.h"
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
 
+#include "../core/parallel.h"
 #include "photic/geometry/Geometry.h"
 #include "photic/lines/strength.h"
+#include "trace_chains.h"
 
 namespace photic {
 
 using detail::parallelFor;
 
 struct TraceWorkspace::Buffers {
-  std::vector<int> kept, slot, chainNode, chainFace, chainStart;
+  std::vector<std::uint64_t> keptBits;  // bit e % 64 of word e / 64: edge e is kept
+  std::vector<int> keptBefore;          // kept edges in the words before this one
+  std::vector<int> kept;                // kept crossing i lies on edge kept[i]
+  // slot[e]: the kept index of edge e while linking, -1 otherwise (it is
+  // reset entry by entry after each use, so no frame clears all of it).
+  std::vector<int> slot;
+  std::vector<int> chainNode, chainFace, chainStart;
+  // Per chain entry: the point, its normal and the stored density.
+  std::vector<Vec3> position, normal;
+  std::vector<float> density;
+  std::vector<int> entry;  // per kept crossing: its chain entry (-1: in no chain)
   std::vector<std::uint8_t> chainClosed, visited;
-  std::vector<LineVertex> vertex;
   // Per kept crossing: the neighbouring kept crossing through each of its
   // edge's faces (-1: none) and that face; one record so a walk step is one load.
   struct Link {
@@ -36,6 +48,17 @@ struct TraceWorkspace::Buffers {
   };
   std::vector<Link> link;
   std::vector<double> strength;
+
+  // Bits set in x, without the POPCNT instruction the baseline x86-64
+  // target lacks (std::popcount would call libgcc's table walk).
+  static int bitCount(std::uint64_t x) {
+    x = x - ((x >> 1) & 0x5555555555555555ull);
+    x = (x & 0x3333333333333333ull) + ((x >> 2) & 0x3333333333333333ull);
+    x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0full;
+    return int((x * 0x0101010101010101ull) >> 56);
+  }
+  // Whether edge e is kept (0 or 1).
+  int keptBit(int e) const { return int((keptBits[std::size_t(e) >> 6] >> (e & 63)) & 1); }
 };
 
 LineSet lineSetOf(LineType type, TracedLines&& traced) {
@@ -48,139 +71,192 @@ LineSet lineSetOf(LineType type, TracedLines&& traced) {
 }
 
 namespace {
-// Indices e with t[e] >= 0, in increasing order, and the inverse map
-// slot[e] (-1 when not kept). Blocked count / prefix / fill, so it is
-// parallel and still deterministic.
-void compactKept(const std::vector<float>& t, std::vector<int>& kept, std::vector<int>& slot) {
-  const std::size_t E = t.size(), blocks = std::max<std::size_t>(1, std::min<std::size_t>(256, E / 4096));
-  const std::size_t size = (E + blocks - 1) / blocks;
-  std::vector<int> offset(blocks + 1, 0);
-  slot.resize(E);
-  parallelFor(blocks, 1, [&](std::size_t b) {
-    int n = 0;
-    for (std::size_t e = b * size, end = std::min(E, e + size); e < end; ++e) n += t[e] >= 0;
-    offset[b + 1] = n;
+using Buffers = TraceWorkspace::Buffers;
+
+// How many iterations ahead the random loads of a sparse pass are
+// prefetched: every frame streams more than the caches hold, so the mesh
+// arrays it comes back to are in memory, at a few hundred cycles a load.
+constexpr std::size_t kAhead = 16;
+
+// The kept edges (t[e] >= 0) as bits, their running counts and, in
+// increasing order, their indices. Parallel by blocks of words, deterministic.
+void findKept(const std::vector<float>& t, Buffers& ws) {
+  const std::size_t E = t.size(), W = (E + 63) / 64;
+  ws.keptBits.resize(W);
+  ws.keptBefore.resize(W + 1);
+  parallelFor(W, 256, [&](std::size_t w) {
+    std::uint64_t bits = 0;
+    const std::size_t begin = w * 64, n = std::min<std::size_t>(64, E - begin);
+    for (std::size_t j = 0; j < n; ++j) bits |= std::uint64_t(t[begin + j] >= 0) << j;
+    ws.keptBits[w] = bits;
   });
-  for (std::size_t b = 0; b < blocks; ++b) offset[b + 1] += offset[b];
-  kept.resize(offset[blocks]);
-  parallelFor(blocks, 1, [&](std::size_t b) {
-    int k = offset[b];
-    for (std::size_t e = b * size, end = std::min(E, e + size); e < end; ++e) {
-      if (t[e] >= 0) {
-        slot[e] = k;
-        kept[k++] = int(e);
-      } else {
-        slot[e] = -1;
-      }
-    }
+  ws.keptBefore[0] = 0;
+  for (std::size_t w = 0; w < W; ++w) ws.keptBefore[w + 1] = ws.keptBefore[w] + Buffers::bitCount(ws.keptBits[w]);
+  ws.kept.resize(ws.keptBefore[W]);
+  parallelFor(W, 256, [&](std::size_t w) {
+    int k = ws.keptBefore[w];
+    for (std::uint64_t bits = ws.keptBits[w]; bits; bits &= bits - 1)
+      ws.kept[k++] = int(w * 64 + std::countr_zero(bits));
   });
 }
-}  // namespace
 
-TracedLines traceEdgeCrossings(const Geometry& geometry, const EdgeCrossings& crossings,
-                               const std::optional<StrengthThreshold>& threshold, TraceWorkspace* workspace) {
-  TraceWorkspace local;
-  TraceWorkspace::Buffers& ws = (workspace ? *workspace : local).buffers.get();
+// Through each of a kept crossing's edge's faces, the neighbouring kept
+// crossing when that face holds exactly two.
+void linkKept(const Geometry& geometry, Buffers& ws) {
   const auto& topo = geometry.topology();
-  const auto& P = geometry.mesh().positions;
-  const auto& N = geometry.vertexNormals();
-
-  auto& kept = ws.kept;
-  auto& slot = ws.slot;
-  compactKept(crossings.t, kept, slot);
-  const std::size_t K = kept.size();
-
-  // Per kept crossing: its attributes, and through each of the edge's two
-  // faces the neighbouring kept crossing when that face holds exactly two.
-  auto& vertex = ws.vertex;
-  auto& link = ws.link;
-  vertex.resize(K);
-  link.resize(K);
-  parallelFor(K, 2048, [&](std::size_t i) {
-    const int e = kept[i];
-    const auto& ev = topo.edgeVertices[e];
-    const double t = crossings.t[e];
-    LineVertex& v = vertex[i];
-    v.position = (1 - t) * P[ev[0]] + t * P[ev[1]];
-    v.normal = normalized((1 - t) * N[ev[0]] + t * N[ev[1]]);
-    v.gradientMagnitude = crossings.gradientMagnitude[e];
-    TraceWorkspace::Buffers::Link& L = link[i];
+  const std::size_t K = ws.kept.size();
+  ws.link.resize(K);
+  if (ws.slot.size() != topo.edgeCount()) ws.slot.assign(topo.edgeCount(), -1);
+  for (std::size_t i = 0; i < K; ++i) ws.slot[ws.kept[i]] = int(i);
+  auto body = [&](std::size_t i) {
+    const int e = ws.kept[i];
+    if (i + kAhead < K) {
+      const int ahead = ws.kept[i + kAhead];
+      __builtin_prefetch(&topo.edgeWings[ahead]);
+      __builtin_prefetch(&topo.edgeFaces[ahead]);
+    }
+    Buffers::Link& L = ws.link[i];
     L.ownFace = topo.edgeFaces[e][0];
     for (int s = 0; s < 2; ++s) {
       const int f = topo.edgeFaces[e][s];
       L.next[s] = L.face[s] = -1;
       if (f < 0) continue;
-      int other = -1, count = 0;
-      for (int j = 0; j < 3; ++j) {
-        const int o = topo.faceEdges[f][j];
-        if (slot[o] >= 0) {
-          ++count;
-          if (o != e) other = slot[o];
-        }
-      }
-      if (count == 2) {
-        L.next[s] = other;
-        L.face[s] = f;
-      }
+      // e itself is kept; the face holds two when exactly one wing is (or e
+      // twice, on a degenerate face). Whether a wing is kept is as good as
+      // random, so this is written without branches on it.
+      const int w0 = topo.edgeWings[e][2 * s], w1 = topo.edgeWings[e][2 * s + 1];
+      const int k0 = ws.keptBit(w0), k1 = ws.keptBit(w1);
+      // With m ∈ {0, 1}, m ? x : y is m x + (1 − m) y: no jump to mispredict.
+      const int m1 = k1 & int(w1 != e);
+      const int other = ws.slot[m1 * w1 + (1 - m1) * w0];  // -1 unless kept
+      const int m0 = k0 & int(w0 != e);
+      const int otherOrNone = (m1 | m0) * (other + 1) - 1;
+      const int two = int(k0 + k1 == 1);
+      L.next[s] = two * (otherOrNone + 1) - 1;
+      L.face[s] = two * (f + 1) - 1;
     }
-  });
-  auto degree = [&](std::size_t i) { return int(link[i].next[0] >= 0) + int(link[i].next[1] >= 0); };
+  };
+  for (std::size_t i = 0; i < K; ++i) body(i);
+  for (std::size_t i = 0; i < K; ++i) ws.slot[ws.kept[i]] = -1;
+}
 
-  // Chains, flat: chain c covers entries chainStart[c] .. chainStart[c+1] of
-  // (kept index, face of the following segment).
-  auto& chainNode = ws.chainNode;
-  auto& chainFace = ws.chainFace;
-  auto& chainStart = ws.chainStart;
-  auto& chainClosed = ws.chainClosed;
-  auto& visited = ws.visited;
-  chainNode.clear();
-  chainFace.clear();
-  chainClosed.clear();
-  chainStart.assign(1, 0);
-  visited.assign(K, 0);
+// Chains, flat: chain c covers entries chainStart[c] .. chainStart[c+1] of
+// (kept index, face of the following segment).
+void walkChains(Buffers& ws) {
+  const std::size_t K = ws.kept.size();
+  const auto& link = ws.link;
+  auto degree = [&](std::size_t i) { return int(link[i].next[0] >= 0) + int(link[i].next[1] >= 0); };
+  ws.chainNode.clear();
+  ws.chainFace.clear();
+  ws.chainClosed.clear();
+  ws.chainStart.assign(1, 0);
+  ws.visited.assign(K, 0);
   auto walk = [&](int start, int cameFromFace) {
     bool closed = false;
     int i = start, prevFace = cameFromFace;
     for (;;) {
-      visited[i] = 1;
-      const TraceWorkspace::Buffers::Link& L = link[i];
+      ws.visited[i] = 1;
+      const Buffers::Link& L = link[i];
       const int s = (L.next[0] >= 0 && L.face[0] != prevFace) ? 0 : (L.next[1] >= 0 && L.face[1] != prevFace) ? 1 : -1;
-      chainNode.push_back(i);
-      chainFace.push_back(s >= 0 ? L.face[s] : (prevFace >= 0 ? prevFace : L.ownFace));
+      ws.chainNode.push_back(i);
+      ws.chainFace.push_back(s >= 0 ? L.face[s] : (prevFace >= 0 ? prevFace : L.ownFace));
       if (s < 0) break;
       const int o = L.next[s];
       if (o == start) {
         closed = true;
         break;
       }
-      if (visited[o]) break;  // cannot happen on a manifold mesh; guards bad input
+      if (ws.visited[o]) break;  // cannot happen on a manifold mesh; guards bad input
       prevFace = L.face[s];
       i = o;
     }
-    chainStart.push_back(int(chainNode.size()));
-    chainClosed.push_back(closed);
+    ws.chainStart.push_back(int(ws.chainNode.size()));
+    ws.chainClosed.push_back(closed);
   };
   // Open chains first, each started at an end (degree 1) so it is walked whole;
   // what is left with degree 2 lies on closed loops.
   for (std::size_t i = 0; i < K; ++i)
-    if (!visited[i] && degree(i) == 1) walk(int(i), -1);
+    if (!ws.visited[i] && degree(i) == 1) walk(int(i), -1);
   for (std::size_t i = 0; i < K; ++i)
-    if (!visited[i] && degree(i) == 2) walk(int(i), link[i].face[1]);
+    if (!ws.visited[i] && degree(i) == 2) walk(int(i), link[i].face[1]);
+}
+// Point, normal and density of every chain entry, in chain order, so that
+// strengths and polylines read them in sequence.
+void placeChainEntries(const Geometry& geometry, const EdgeCrossings& crossings, Buffers& ws) {
+  const auto& ev = geometry.topology().edgeVertices;
+  const auto& P = geometry.mesh().positions;
+  const auto& N = geometry.vertexNormals();
+  const std::size_t n = ws.chainNode.size(), K = ws.kept.size();
+  ws.position.resize(n);
+  ws.normal.resize(n);
+  ws.density.resize(n);
+  // In edge order (the lower end vertices ascend), writing each to its entry.
+  ws.entry.assign(K, -1);
+  for (std::size_t k = 0; k < n; ++k) ws.entry[ws.chainNode[k]] = int(k);
+  parallelFor(K, 2048, [&](std::size_t i) {
+    const int k = ws.entry[i];
+    if (k < 0) return;
+    const int e = ws.kept[i];
+    const double t = crossings.t[e];
+    ws.position[k] = (1 - t) * P[ev[e][0]] + t * P[ev[e][1]];
+    ws.normal[k] = normalized((1 - t) * N[ev[e][0]] + t * N[ev[e][1]]);
+    ws.density[k] = crossings.gradientMagnitude[e];
+  });
+}
+}  // namespace
 
+namespace detail {
+
+CrossingChains traceChains(const Geometry& geometry, const EdgeCrossings& crossings, TraceWorkspace& workspace) {
+  Buffers& ws = workspace.buffers.get();
+  findKept(crossings.t, ws);
+  linkKept(geometry, ws);
+  walkChains(ws);
+  placeChainEntries(geometry, crossings, ws);
+  return {ws.kept, ws.chainNode, ws.chainFace, ws.chainStart, ws.position, ws.normal, ws.density, ws.chainClosed};
+}
+
+void chainVertices(const CrossingChains& chains, std::size_t c, std::vector<LineVertex>& out,
+                   std::vector<int>* entry) {
+  const std::size_t first = out.size();
+  for (int k = chains.start[c]; k < chains.start[c + 1]; ++k) {
+    // Crossings at t = 0 on several edges of one vertex coincide: keep one.
+    if (out.size() > first && chains.position[k] == out.back().position) continue;
+    LineVertex& v = out.emplace_back();
+    v.position = chains.position[k];
+    v.normal = chains.normal[k];
+    v.gradientMagnitude = chains.density[k];
+    v.face = chains.face[k];
+    if (entry) entry->push_back(k);
+  }
+  if (chains.closed[c] && out.size() > first + 1 && out[first].position == out.back().position) {
+    out.pop_back();
+    if (entry) entry->pop_back();
+  }
+}
+
+}  // namespace detail
+
+TracedLines traceEdgeCrossings(const Geometry& geometry, const EdgeCrossings& crossings,
+                               const std::optional<StrengthThreshold>& threshold, TraceWorkspace* workspace) {
+  TraceWorkspace local;
+  TraceWorkspace& frame = workspace ? *workspace : local;
+  const detail::CrossingChains chains = detail::traceChains(geometry, crossings, frame);
+  Buffers& ws = frame.buffers.get();
   // Strength of every chain (the sum of lineStrength) before any polyline is
   // built, so lines below the threshold cost no allocation.
-  const std::size_t C = chainClosed.size();
+  const std::size_t C = chains.size();
   auto& strength = ws.strength;
   strength.resize(C);
   parallelFor(C, 64, [&](std::size_t c) {
-    const int b = chainStart[c], n = chainStart[c + 1] - b;
+    const int b = chains.start[c], n = chains.start[c + 1] - b;
     auto piece = [&](int x, int y) {
-      const LineVertex &p = vertex[chainNode[b + x]], &q = vertex[chainNode[b + y]];
-      return 0.5 * (p.gradientMagnitude + q.gradientMagnitude) * norm(p.position - q.position);
+      const double gp = chains.density[b + x], gq = chains.density[b + y];
+      return 0.5 * (gp + gq) * norm(chains.position[b + x] - chains.position[b + y]);
     };
     double s = 0;
     for (int k = 1; k < n; ++k) s += piece(k - 1, k);
-    if (chainClosed[c] && n > 2) s += piece(n - 1, 0);
+    if (chains.closed[c] && n > 2) s += piece(n - 1, 0);
     strength[c] = s;
   });
   TracedLines out;
@@ -197,19 +273,10 @@ TracedLines traceEdgeCrossings(const Geometry& geometry, const EdgeCrossings& cr
     if (outSlot[c + 1] == outSlot[c]) return;
     Polyline& line = lines[outSlot[c]];
     line.strength = strength[c];
-    line.closed = chainClosed[c];
-    line.vertices.reserve(chainStart[c + 1] - chainStart[c]);
-    for (int k = chainStart[c]; k < chainStart[c + 1]; ++k) {
-      const LineVertex& v = vertex[chainNode[k]];
-      // Crossings at t = 0 on several edges of one vertex coincide: keep one.
-      if (!line.vertices.empty() && v.position == line.vertices.back().position) continue;
-      line.vertices.push_back(v);
-      line.vertices.back().face = chainFace[k];
-    }
-    if (line.closed && line.vertices.size() > 1 && line.vertices.front().position == line.vertices.back().position)
-      line.vertices.pop_back();
+    line.closed = chains.closed[c];
+    line.vertices.reserve(chains.start[c + 1] - chains.start[c]);
+    detail::chainVertices(chains, c, line.vertices);
   });
-  // A chain can shrink below two vertices only when all its crossings coincide.
   lines.erase(std::remove_if(lines.begin(), lines.end(), [](const Polyline& l) { return l.vertices.size() < 2; }),
               lines.end());
   return out;

@@ -24,6 +24,11 @@ struct MeshTopology {
   std::vector<std::array<int, 2>> edgeFaces;
   // faceEdges[f][i] is the edge from corner i to corner (i+1)%3.
   std::vector<std::array<int, 3>> faceEdges;
+  // The wings of edge e: edgeWings[e][2s], [2s+1] are the other two edges of
+  // face edgeFaces[e][s], in faceEdges order (-1 where there is no face). A
+  // tracer that follows a curve from edge to edge reads them in edge order
+  // instead of looking up faces scattered over the mesh.
+  std::vector<std::array<int, 4>> edgeWings;
   // Faces around each vertex, CSR: vertexFaces[vertexFaceStart[v] .. vertexFaceStart[v+1]).
   std::vector<int> vertexFaceStart, vertexFaces;
   // Vertex one-ring neighbours, CSR like vertexFaces.

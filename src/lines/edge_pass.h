@@ -10,6 +10,16 @@
 
 namespace photic::detail {
 
+// A vertex's side for a zero-crossing pass: 0 where it takes part in no
+// crossing, else 1 where its value is ≥ 0 and 2 where it is < 0 (NaN included),
+// the sides zeroCrossing tells apart. A byte per vertex is a table that stays
+// in cache, so an edge pass rejects the edges whose ends lie on one side
+// (nearly all of them) without reading the values themselves.
+inline std::uint8_t signCode(double value, bool valid) { return valid ? (value >= 0 ? 1 : 2) : 0; }
+
+// Both ends valid and on opposite sides: zeroCrossing of their values is ≥ 0.
+inline bool mayCross(const std::vector<std::uint8_t>& code, int a, int b) { return (code[a] | code[b]) == 3; }
+
 // cross(a, b, density) returns the crossing parameter t on edge (a, b) (< 0:
 // none kept) and sets the strength density there. `x` keeps its capacity, so
 // a caller that loops (isophote levels) reuses the buffers.

@@ -21,6 +21,7 @@
 #include "../core/parallel.h"
 #include "photic/geometry/Geometry.h"
 #include "photic/lines/trace.h"
+#include "trace_chains.h"
 
 namespace photic {
 
@@ -35,11 +36,28 @@ struct ViewField {
   std::vector<std::uint8_t> defined;  // ŵ exists: |w| > minSinTheta
 };
 
-ViewField viewField(const Geometry& geometry, const Camera& camera, double minSinTheta) {
-  const auto& P = geometry.mesh().positions;
-  const auto& N = geometry.vertexNormals();
+// ViewField's quantities at one vertex.
+struct ViewAt {
+  double ndotv, sinTheta, wu, ww;
+  bool defined;
+};
+inline ViewAt viewAt(const Geometry& geometry, const Camera& camera, double minSinTheta, std::size_t v) {
   const auto& frames = geometry.tangentFrames();
-  const std::size_t V = P.size();
+  const Vec3 view = camera.toViewer(geometry.mesh().positions[v]);
+  ViewAt out;
+  out.ndotv = dot(geometry.vertexNormals()[v], view);
+  // The tangential part of v_p, in frame coordinates: w = v - (n·v) n.
+  const double a = dot(view, frames.u[v]), b = dot(view, frames.w[v]);
+  const double s = std::sqrt(a * a + b * b);
+  out.defined = s > minSinTheta;
+  out.sinTheta = s;
+  out.wu = out.defined ? a / s : 0;
+  out.ww = out.defined ? b / s : 0;
+  return out;
+}
+
+ViewField viewField(const Geometry& geometry, const Camera& camera, double minSinTheta) {
+  const std::size_t V = geometry.vertexCount();
   ViewField F;
   F.ndotv.resize(V);
   F.sinTheta.resize(V);
@@ -47,16 +65,12 @@ ViewField viewField(const Geometry& geometry, const Camera& camera, double minSi
   F.ww.resize(V);
   F.defined.resize(V);
   parallelFor(V, 4096, [&](std::size_t v) {
-    const Vec3 view = camera.toViewer(P[v]);
-    F.ndotv[v] = dot(N[v], view);
-    // The tangential part of v_p, in frame coordinates: w = v - (n·v) n.
-    const double a = dot(view, frames.u[v]), b = dot(view, frames.w[v]);
-    const double s = std::sqrt(a * a + b * b);
-    const bool ok = s > minSinTheta;
-    F.sinTheta[v] = s;
-    F.defined[v] = ok;
-    F.wu[v] = ok ? a / s : 0;
-    F.ww[v] = ok ? b / s : 0;
+    const ViewAt at = viewAt(geometry, camera, minSinTheta, v);
+    F.ndotv[v] = at.ndotv;
+    F.sinTheta[v] = at.sinTheta;
+    F.defined[v] = at.defined;
+    F.wu[v] = at.wu;
+    F.ww[v] = at.ww;
   });
   return F;
 }
@@ -161,17 +175,14 @@ bool passInterval(const TestSample& a, const TestSample& b, double minNdotV, Pas
   return out.lo < out.hi;
 }
 
-// Splits every traced polyline into the pieces where the test holds. `sample`
-// gives num and n·v at each line vertex; `density` the strength density at a
-// point from them.
+// Splits one traced polyline (vertices V, closed or not) into the pieces
+// where the test holds, appended to `out`. S gives num and n·v at each
+// vertex; `density` the strength density at a point from them.
 template <class Density>
-std::vector<Polyline> clipToTest(const std::vector<Polyline>& lines, const std::vector<std::vector<TestSample>>& sample,
-                                 double minNdotV, Density&& density) {
-  std::vector<Polyline> out;
-  for (std::size_t l = 0; l < lines.size(); ++l) {
-    const auto& V = lines[l].vertices;
-    const auto& S = sample[l];
-    const std::size_t n = V.size(), segs = lines[l].closed ? n : n - 1;
+void clipToTest(const std::vector<LineVertex>& V, bool closed, const std::vector<TestSample>& S, double minNdotV,
+                Density&& density, std::vector<Polyline>& out) {
+  {
+    const std::size_t n = V.size(), segs = closed ? n : n - 1;
     std::vector<PassInterval> I(segs);
     std::vector<std::uint8_t> pass(segs);
     std::size_t firstBreak = segs;
@@ -179,10 +190,12 @@ std::vector<Polyline> clipToTest(const std::vector<Polyline>& lines, const std::
       pass[k] = passInterval(S[k], S[(k + 1) % n], minNdotV, I[k]);
       if (firstBreak == segs && !(pass[k] && I[k].lo == 0 && I[k].hi == 1)) firstBreak = k;
     }
-    if (lines[l].closed && firstBreak == segs) {
-      out.push_back(lines[l]);
-      for (std::size_t k = 0; k < n; ++k) out.back().vertices[k].gradientMagnitude = density(S[k]);
-      continue;
+    if (closed && firstBreak == segs) {
+      Polyline& loop = out.emplace_back();
+      loop.closed = true;
+      loop.vertices = V;
+      for (std::size_t k = 0; k < n; ++k) loop.vertices[k].gradientMagnitude = density(S[k]);
+      return;
     }
     // Point at u on segment k; at a cut by n·v (tan θ → ∞) the density is
     // taken from the piece's other end so a line's strength stays finite.
@@ -201,7 +214,7 @@ std::vector<Polyline> clipToTest(const std::vector<Polyline>& lines, const std::
     };
     const std::size_t first = out.size();
     bool open = false, firstFromStart = false;
-    const std::size_t start = lines[l].closed ? (firstBreak + 1) % segs : 0;
+    const std::size_t start = closed ? (firstBreak + 1) % segs : 0;
     for (std::size_t j = 0; j < segs; ++j) {
       const std::size_t k = (start + j) % segs;
       if (!pass[k]) {
@@ -222,7 +235,7 @@ std::vector<Polyline> clipToTest(const std::vector<Polyline>& lines, const std::
       if (in.hi < 1) open = false;
     }
     // A loop's last piece that runs into its first joins it.
-    if (lines[l].closed && open && firstFromStart && out.size() - first > 1) {
+    if (closed && open && firstFromStart && out.size() - first > 1) {
       auto& last = out.back().vertices;
       const auto& head = out[first].vertices;
       last.insert(last.end(), head.begin() + 1, head.end());
@@ -230,21 +243,19 @@ std::vector<Polyline> clipToTest(const std::vector<Polyline>& lines, const std::
       out.pop_back();
     }
   }
-  out.erase(std::remove_if(out.begin(), out.end(), [](const Polyline& p) { return p.vertices.size() < 2; }),
-            out.end());
-  return out;
 }
 
 // κ_r = II(ŵ, ŵ) per vertex; where ŵ is undefined the mean curvature (the
 // average of II over all directions) stands in, so the gradient rows of
 // neighbouring vertices read a finite value; those rows are not trusted
 // anyway (ringValid).
+inline double radialCurvatureAt(const Curvatures& C, std::size_t v, double a, double b, bool defined) {
+  return defined ? C.e[v] * a * a + 2 * C.f[v] * a * b + C.g[v] * b * b : 0.5 * (C.e[v] + C.g[v]);
+}
 std::vector<double> radialCurvature(const Curvatures& C, const ViewField& F) {
   std::vector<double> kr(F.ndotv.size());
-  parallelFor(kr.size(), 4096, [&](std::size_t v) {
-    const double a = F.wu[v], b = F.ww[v];
-    kr[v] = F.defined[v] ? C.e[v] * a * a + 2 * C.f[v] * a * b + C.g[v] * b * b : 0.5 * (C.e[v] + C.g[v]);
-  });
+  parallelFor(kr.size(), 4096,
+              [&](std::size_t v) { kr[v] = radialCurvatureAt(C, v, F.wu[v], F.ww[v], F.defined[v] != 0); });
   return kr;
 }
 
@@ -267,6 +278,13 @@ std::vector<double> radialCurvature(const Curvatures& C, const ViewField& F) {
 // angle φ from d1, τ_r = (κ2 − κ1) cos φ sin φ. rtsc 1.6 evaluates the same
 // quantity (compute_perview's sctest_num, before its threshold term).
 // Where ŵ is undefined the value is 0 and valid is 0.
+inline double analyticDwKrAt(const Curvatures& C, const CurvatureDerivatives& D, std::size_t v, const ViewAt& at) {
+  if (!at.defined) return 0;
+  const double a = at.wu, b = at.ww;
+  // II(ŵ, w') with w' = (-b, a) in the vertex frame (principalHighlights).
+  const double tau = (C.g[v] - C.e[v]) * a * b + C.f[v] * (a * a - b * b);
+  return at.sinTheta * D.cubic(v, a, b) - 2 * at.ndotv * tau * tau;
+}
 void analyticDwKr(const Geometry& geometry, const ViewField& F, std::vector<double>& out,
                   std::vector<std::uint8_t>& valid) {
   const auto& C = geometry.curvatures();
@@ -274,14 +292,7 @@ void analyticDwKr(const Geometry& geometry, const ViewField& F, std::vector<doub
   out.resize(F.ndotv.size());
   valid = F.defined;
   parallelFor(out.size(), 4096, [&](std::size_t v) {
-    if (!F.defined[v]) {
-      out[v] = 0;
-      return;
-    }
-    const double a = F.wu[v], b = F.ww[v];
-    // II(ŵ, w') with w' = (-b, a) in the vertex frame (principalHighlights).
-    const double tau = (C.g[v] - C.e[v]) * a * b + C.f[v] * (a * a - b * b);
-    out[v] = F.sinTheta[v] * D.cubic(v, a, b) - 2 * F.ndotv[v] * tau * tau;
+    out[v] = analyticDwKrAt(C, D, v, {F.ndotv[v], F.sinTheta[v], F.wu[v], F.ww[v], F.defined[v] != 0});
   });
 }
 
@@ -305,67 +316,96 @@ void radialDerivative(const Geometry& geometry, const ViewField& F, const Sugges
 
 // κ_r = 0 with sign · D_ŵ κ_r · tan θ · h² > derivativeThreshold; sign = +1
 // gives suggestive contours, -1 suggestive highlights (SPEC 2).
-LineSet radialCurvatureZeros(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params,
-                             double sign, LineType type) {
+// The per-vertex fields the suggestive-contour test reads (radialCurvatureZeros).
+struct RadialFields {
+  std::vector<double> zero, test, ndotv;
+  std::vector<std::uint8_t> code;  // detail::signCode of zero where D_w κ_r is valid
+};
+
+// The zero set is found on II(w, w) = κ_r sin²θ, as rtsc finds it: the same
+// zeros, but linear along an edge where sin θ changes fast (the parts that
+// face the viewer), so the crossings fall where rtsc's do. The test
+// D_ŵ κ_r tan θ h² > t is kept free of the division by n·v, which vanishes at
+// the contour: per vertex num = sign D_w κ_r h² − t n·v, and the line is kept
+// where the interpolated num and n·v are both positive (front-facing;
+// clipToTest). A zero threshold still demands the strict sign of the
+// definition.
+RadialFields radialFields(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params,
+                          double sign) {
   const std::size_t V = geometry.vertexCount();
+  const double h = geometry.featureSize(), t = params.derivativeThreshold;
+  RadialFields R;
+  R.zero.resize(V);
+  R.test.resize(V);
+  R.ndotv.resize(V);
+  R.code.resize(V);
+  auto set = [&](std::size_t v, double kr, double sinTheta, double dwkr, double ndotv, bool valid) {
+    R.zero[v] = kr * sinTheta * sinTheta;
+    R.test[v] = sign * dwkr * h * h - t * ndotv;
+    R.ndotv[v] = ndotv;
+    R.code[v] = detail::signCode(R.zero[v], valid);
+  };
+  if (params.derivative == SuggestiveParameters::DerivativeEstimate::Analytic) {
+    // Every quantity is per vertex: one pass, no intermediate arrays.
+    const auto& C = geometry.curvatures();
+    const auto& D = geometry.curvatureDerivatives();
+    parallelFor(V, 4096, [&](std::size_t v) {
+      const ViewAt at = viewAt(geometry, camera, params.minSinTheta, v);
+      set(v, radialCurvatureAt(C, v, at.wu, at.ww, at.defined), at.sinTheta, analyticDwKrAt(C, D, v, at), at.ndotv,
+          at.defined);
+    });
+    return R;
+  }
   const ViewField F = viewField(geometry, camera, params.minSinTheta);
-  // The zero set is found on II(w, w) = κ_r sin²θ, as rtsc finds it: the
-  // same zeros, but linear along an edge where sin θ changes fast (the parts
-  // that face the viewer), so the crossings fall where rtsc's do.
   const auto kr = radialCurvature(geometry.curvatures(), F);
-  std::vector<double> zero(V);
-  parallelFor(V, 4096, [&](std::size_t v) { zero[v] = kr[v] * F.sinTheta[v] * F.sinTheta[v]; });
   std::vector<double> dwkr;
   std::vector<std::uint8_t> valid;
-  radialDerivative(geometry, F, params, dwkr, valid);
-  const double h = geometry.featureSize();
-  // The test D_ŵ κ_r tan θ h² > t is kept free of the division by n·v, which
-  // vanishes at the contour: per vertex num = sign D_w κ_r h² − t n·v, and
-  // the line is kept where the interpolated num and n·v are both positive
-  // (front-facing; clipToTest). A zero threshold still demands the strict
-  // sign of the definition.
-  std::vector<double> test(V);
-  parallelFor(V, 4096, [&](std::size_t v) {
-    test[v] = sign * dwkr[v] * h * h - params.derivativeThreshold * F.ndotv[v];
-  });
+  numericDwKr(geometry, F, dwkr, valid);
+  parallelFor(V, 4096, [&](std::size_t v) { set(v, kr[v], F.sinTheta[v], dwkr[v], F.ndotv[v], valid[v] != 0); });
+  return R;
+}
+
+// κ_r = 0 with sign · D_ŵ κ_r · tan θ · h² > derivativeThreshold; sign = +1
+// gives suggestive contours, -1 suggestive highlights (SPEC 2).
+LineSet radialCurvatureZeros(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params,
+                             double sign, LineType type) {
+  const RadialFields R = radialFields(geometry, camera, params, sign);
   // Every crossing of the zero set is traced (where D_w κ_r is valid at both
-  // ends), and the lines are then cut to the test (clipToTest).
+  // ends), and each chain is cut to the test as its polyline is made.
   EdgeCrossings x;
   detail::crossEdges(geometry, x, [&](int a, int b, double&) {
-    return valid[a] && valid[b] ? zeroCrossing(zero[a], zero[b]) : -1.f;
+    return detail::mayCross(R.code, a, b) ? zeroCrossing(R.zero[a], R.zero[b]) : -1.f;
   });
-  const std::vector<Polyline> traced = traceEdgeCrossings(geometry, x).lines;
-  // num and n·v at each line vertex: it is the crossing on one edge of its
-  // face, the one whose crossing point it is (the tracer places it there).
-  const auto& P = geometry.mesh().positions;
-  const auto& topo = geometry.topology();
-  std::vector<std::vector<TestSample>> sample(traced.size());
-  parallelFor(traced.size(), 64, [&](std::size_t l) {
-    for (const LineVertex& v : traced[l].vertices) {
-      double best = std::numeric_limits<double>::infinity();
-      TestSample s;
-      for (int j = 0; j < 3 && v.face >= 0; ++j) {
-        const int e = topo.faceEdges[v.face][j];
-        if (x.t[e] < 0) continue;
-        const auto& ev = topo.edgeVertices[e];
-        const double t = x.t[e];
-        const double d = norm((1 - t) * P[ev[0]] + t * P[ev[1]] - v.position);
-        if (d < best) {
-          best = d;
-          s = {(1 - t) * test[ev[0]] + t * test[ev[1]], (1 - t) * F.ndotv[ev[0]] + t * F.ndotv[ev[1]]};
-        }
-      }
-      sample[l].push_back(s);
-    }
-  });
+  TraceWorkspace workspace;
+  const detail::CrossingChains chains = detail::traceChains(geometry, x, workspace);
   // The density is the dimensionless test D_ŵ κ_r tan θ h² = num / n·v + t,
   // over h, as rtsc's fading reads it.
-  const double t = params.derivativeThreshold;
+  const double h = geometry.featureSize(), t = params.derivativeThreshold;
+  auto density = [&](const TestSample& s) { return s.den > 0 ? (s.num / s.den + t) / h : 0.0; };
+  const auto& ev = geometry.topology().edgeVertices;
   LineSet out;
   out.type = type;
-  out.lines = clipToTest(traced, sample, std::max(params.minNdotV, 0.0), [&](const TestSample& s) {
-    return s.den > 0 ? (s.num / s.den + t) / h : 0.0;
-  });
+  std::vector<LineVertex> vertices;
+  std::vector<int> entries;
+  std::vector<TestSample> samples;
+  for (std::size_t c = 0; c < chains.size(); ++c) {
+    vertices.clear();
+    entries.clear();
+    detail::chainVertices(chains, c, vertices, &entries);
+    if (vertices.size() < 2) continue;
+    // num and n·v at each vertex, interpolated along the vertex's own edge.
+    samples.resize(entries.size());
+    for (std::size_t j = 0; j < entries.size(); ++j) {
+      const int e = chains.edge[chains.node[entries[j]]];
+      const double u = x.t[e];
+      const int a = ev[e][0], b = ev[e][1];
+      samples[j] = {(1 - u) * R.test[a] + u * R.test[b], (1 - u) * R.ndotv[a] + u * R.ndotv[b]};
+    }
+    clipToTest(vertices, chains.closed[c] != 0, samples, std::max(params.minNdotV, 0.0), density, out.lines);
+  }
+  out.lines.erase(std::remove_if(out.lines.begin(), out.lines.end(),
+                                 [](const Polyline& p) { return p.vertices.size() < 2; }),
+                  out.lines.end());
   out.candidates = out.lines.size();
   computeStrengths(out.lines);
   out.threshold = applyThreshold(out.lines, params.threshold);

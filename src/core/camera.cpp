@@ -17,14 +17,9 @@ Vec3 orthogonalUp(Vec3 f, Vec3 up) {
 }
 }  // namespace
 
-Vec3 Camera::forward() const { return normalized(target - eye); }
 Vec3 Camera::trueUp() const { return orthogonalUp(forward(), up); }
 Vec3 Camera::right() const { return normalized(cross(forward(), trueUp())); }
 
-Vec3 Camera::toViewer(Vec3 p) const {
-  if (isPerspective()) return normalized(eye - p);
-  return -forward();
-}
 
 Camera orbitCamera(Vec3 center, double azimuthDegrees, double elevationDegrees, double distance,
                    double fovYDegrees) {

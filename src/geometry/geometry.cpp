@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <list>
 #include <mutex>
 
 #include "geometry_internal.h"
@@ -45,6 +46,9 @@ struct Geometry::Cache {
   CurvatureDerivatives curvatureDerivatives;
   double meanEdge = 0, radius = 0, featureSize = 0;
   Vec3 center;
+  // Crease edges per angle asked for (creaseEdges); a list so references stay.
+  std::mutex creaseMutex;
+  std::list<std::pair<double, std::vector<int>>> creaseEdges;
 };
 
 Geometry::Geometry(TriMesh mesh, GeometryOptions options)
@@ -250,6 +254,25 @@ Vec3 Geometry::boundingCenter() const {
   return cache_->center;
 }
 double Geometry::defaultSmoothingRadius() const { return 2.0 * meanEdgeLength(); }
+const std::vector<int>& Geometry::creaseEdges(double dihedralDegrees) const {
+  std::lock_guard<std::mutex> lock(cache_->creaseMutex);
+  for (const auto& [degrees, edges] : cache_->creaseEdges)
+    if (degrees == dihedralDegrees) return edges;
+  const auto& topo = topology();
+  const auto& FN = faceNormals();
+  const double cosine = std::cos(dihedralDegrees * M_PI / 180);
+  std::vector<std::uint8_t> marked(topo.edgeCount());
+  parallelFor(topo.edgeCount(), 8192, [&](std::size_t e) {
+    const auto& f = topo.edgeFaces[e];
+    marked[e] = f[1] >= 0 && squaredNorm(FN[f[0]]) > 0 && squaredNorm(FN[f[1]]) > 0 &&
+                dot(FN[f[0]], FN[f[1]]) < cosine;
+  });
+  std::vector<int> edges;
+  for (std::size_t e = 0; e < marked.size(); ++e)
+    if (marked[e]) edges.push_back(int(e));
+  return cache_->creaseEdges.emplace_back(dihedralDegrees, std::move(edges)).second;
+}
+
 double Geometry::featureSize() const {
   cache_->featureOnce([&] { cache_->featureSize = rtscFeatureSize(curvatures(), boundingRadius()); });
   return cache_->featureSize;

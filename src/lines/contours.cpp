@@ -47,7 +47,7 @@ std::vector<std::int8_t> faceFacing(const Geometry& geometry, const Camera& came
 
 // The part of the contour generator that runs along creases (SPEC 2: the
 // contour of a piecewise smooth surface; ContourParameters::onCreases):
-// crease edges (the crease test of mesh_features.cpp) whose two faces face
+// crease edges (Geometry::creaseEdges, the crease lines' test) whose two faces face
 // opposite ways, chained along the creases. They are polylines of their own
 // rather than joined to the zero crossings: those form closed loops on a
 // closed mesh (the zero set of a piecewise linear field), which pass the
@@ -56,22 +56,16 @@ std::vector<Polyline> creaseContours(const Geometry& geometry, const Camera& cam
   if (!(degrees > 0 && degrees < 180))
     throw ParameterError("contours: crease angle " + std::to_string(degrees) + " is outside (0, 180) degrees");
   const auto& topo = geometry.topology();
-  const auto& FN = geometry.faceNormals();
-  // The crease test (view-independent) first, the facing test only on the
-  // few edges that pass it: facing every face was a third to a half of a
-  // contours frame (docs/performance.md, issue 8).
+  // The crease edges are view-independent and cached by the geometry; per
+  // frame only they are tested for facing: facing every face was a third to
+  // a half of a contours frame, the crease test of every edge a tenth
+  // (docs/performance.md, issue 8).
   const FaceFacing facing(geometry, camera);
-  const double cosine = std::cos(degrees * M_PI / 180);
-  std::vector<std::uint8_t> marked(topo.edgeCount());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, marked.size(), 8192), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t e = r.begin(); e < r.end(); ++e) {
-      const auto& f = topo.edgeFaces[e];
-      marked[e] = f[1] >= 0 && squaredNorm(FN[f[0]]) > 0 && squaredNorm(FN[f[1]]) > 0 &&
-                  dot(FN[f[0]], FN[f[1]]) < cosine && facing(f[0]) != facing(f[1]);
-    }
-  });
+  std::vector<int> edges;
+  for (int e : geometry.creaseEdges(degrees))
+    if (facing(topo.edgeFaces[e][0]) != facing(topo.edgeFaces[e][1])) edges.push_back(e);
   // Chains of marked edges carry alongEdge on every vertex (edge_chains.cpp).
-  return detail::chainMarkedEdges(geometry, marked);
+  return detail::chainMarkedEdges(geometry, edges);
 }
 
 }  // namespace
@@ -82,10 +76,12 @@ LineSet smoothContours(const Geometry& geometry, const Camera& camera, const Con
   const Curvatures* K = params.radialCurvatureTest ? &geometry.curvatures() : nullptr;
   const TangentFrames* frames = K ? &geometry.tangentFrames() : nullptr;
   std::vector<double> ndotv(P.size()), radial(K ? P.size() : 0);
+  std::vector<std::uint8_t> code(P.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t v = r.begin(); v < r.end(); ++v) {
       const Vec3 view = camera.toViewer(P[v]);
       ndotv[v] = dot(N[v], view);
+      code[v] = detail::signCode(ndotv[v], true);
       if (!K) continue;
       // II(w, w) = κ_r sin²θ: the sign of κ_r without dividing by |w|.
       const double a = dot(view, frames->u[v]), b = dot(view, frames->w[v]);
@@ -95,6 +91,7 @@ LineSet smoothContours(const Geometry& geometry, const Camera& camera, const Con
   EdgeCrossings x;
   detail::crossEdges(geometry, x, [&](int a, int b, double& density) {
     density = 1;
+    if (!detail::mayCross(code, a, b)) return -1.f;
     const float t = zeroCrossing(ndotv[a], ndotv[b]);
     if (t < 0 || !K) return t;
     return (1 - t) * radial[a] + t * radial[b] >= 0 ? t : -1.f;
@@ -118,7 +115,7 @@ LineSet meshContours(const Geometry& geometry, const Camera& camera) {
     const auto& ef = topo.edgeFaces[e];
     marked[e] = ef[1] >= 0 && front[ef[0]] != front[ef[1]];
   }
-  return detail::markedEdgeLines(geometry, marked, LineType::MeshContour);
+  return detail::markedEdgeLines(geometry, detail::markedEdges(marked), LineType::MeshContour);
 }
 
 }  // namespace photic

@@ -17,25 +17,17 @@ LineSet boundaries(const Geometry& geometry) {
   const auto& topo = geometry.topology();
   std::vector<std::uint8_t> marked(topo.edgeCount());
   detail::parallelFor(topo.edgeCount(), 8192, [&](std::size_t e) { marked[e] = topo.edgeFaces[e][1] < 0; });
-  return detail::markedEdgeLines(geometry, marked, LineType::Boundary);
+  return detail::markedEdgeLines(geometry, detail::markedEdges(marked), LineType::Boundary);
 }
 
 LineSet creases(const Geometry& geometry, double dihedralDegrees) {
   if (!(dihedralDegrees > 0 && dihedralDegrees < 180))
     throw ParameterError("crease angle " + std::to_string(dihedralDegrees) + " is outside (0, 180) degrees");
-  const auto& topo = geometry.topology();
-  const auto& FN = geometry.faceNormals();
-  // Compare cosines: N0 · N1 < cos θ  ⟺  angle(N0, N1) > θ. Degenerate faces
-  // (zero normal) give 0 and so count as a 90° fold only when θ < 90°; they
-  // are left out instead, since their normal says nothing.
-  const double cosine = std::cos(dihedralDegrees * M_PI / 180);
-  std::vector<std::uint8_t> marked(topo.edgeCount());
-  detail::parallelFor(topo.edgeCount(), 8192, [&](std::size_t e) {
-    const auto& f = topo.edgeFaces[e];
-    marked[e] = f[1] >= 0 && squaredNorm(FN[f[0]]) > 0 && squaredNorm(FN[f[1]]) > 0 &&
-                dot(FN[f[0]], FN[f[1]]) < cosine;
-  });
-  return detail::markedEdgeLines(geometry, marked, LineType::Crease);
+  // Geometry::creaseEdges compares cosines: N0 · N1 < cos θ  ⟺  angle(N0, N1)
+  // > θ. Degenerate faces (zero normal) give 0 and so would count as a 90°
+  // fold only when θ < 90°; they are left out instead, since their normal
+  // says nothing.
+  return detail::markedEdgeLines(geometry, geometry.creaseEdges(dihedralDegrees), LineType::Crease);
 }
 
 }  // namespace photic

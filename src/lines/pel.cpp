@@ -21,6 +21,9 @@ struct PelWorkspace::Buffers {
     // (g, h, k) together: the edge pass reads all three at both ends of every
     // edge, so one record per vertex is one load.
     std::vector<std::array<double, 3>> ghk;
+    // detail::signCode of h where w is defined: the edge pass reads (g, h, k)
+    // only where the codes say h changes sign.
+    std::vector<std::uint8_t> code;
   };
   std::vector<Function> functions;
   EdgeCrossings crossings;
@@ -75,15 +78,19 @@ void directionalDerivative(const VertexGradientOperator& op, const PelFields& F,
 
 // The chain f → g, w → h → k. rows[d] lists where quantity d is needed
 // (null: everywhere); each step reads its input one ring further out. With
-// `ghk`, (g, h, k) are also packed there for the edge pass.
+// `packed`, (g, h, k) and the sign code are also stored there for the edge pass.
 void chain(const Geometry& geometry, PelFields& F, const std::vector<int>* gRows, const std::vector<int>* hRows,
-           const std::vector<int>* kRows, double minGradient, std::vector<std::array<double, 3>>* ghk = nullptr) {
+           const std::vector<int>* kRows, double minGradient, PelWorkspace::Buffers::Function* packed = nullptr) {
   const auto& op = geometry.vertexGradient();
   const std::size_t V = geometry.vertexCount();
   gradientMagnitude(op, F, gRows, V, minGradient);
   directionalDerivative(op, F, F.g, F.h, hRows, V);
   directionalDerivative(op, F, F.h, F.k, kRows, V);
-  if (ghk) forRows(kRows, V, [&](int v) { (*ghk)[v] = {F.g[v], F.h[v], F.k[v]}; });
+  if (packed)
+    forRows(kRows, V, [&](int v) {
+      packed->ghk[v] = {F.g[v], F.h[v], F.k[v]};
+      packed->code[v] = detail::signCode(F.h[v], F.g[v] > minGradient);
+    });
 }
 }  // namespace
 
@@ -106,6 +113,7 @@ LineSet photicExtremumLines(const Geometry& geometry, const PreparedLights& ligh
   for (auto& F : ws.functions) {
     resize(F.fields, V);
     F.ghk.resize(V);
+    F.code.resize(V);
   }
 
   using Clock = std::chrono::steady_clock;
@@ -120,7 +128,7 @@ LineSet photicExtremumLines(const Geometry& geometry, const PreparedLights& ligh
   // Main light everywhere (it owns every vertex outside all regions).
   mainIllumination(camera, lights.rig.main, lights.rig.mainIntensity, P, N, ws.functions[0].fields.f);
   lap(timings.illumination);
-  chain(geometry, ws.functions[0].fields, nullptr, nullptr, nullptr, params.minGradient, &ws.functions[0].ghk);
+  chain(geometry, ws.functions[0].fields, nullptr, nullptr, nullptr, params.minGradient, &ws.functions[0]);
   lap(derivatives);
   timings.derivatives += derivatives;
 
@@ -131,7 +139,7 @@ LineSet photicExtremumLines(const Geometry& geometry, const PreparedLights& ligh
     const auto& dom = lights.domain[L];
     const AuxiliaryLight& light = lights.rig.auxiliary[L];
     forRows(&dom[4], V, [&](int v) { F.fields.f[v] = auxiliaryIllumination(light, P[v], N[v]); });
-    chain(geometry, F.fields, &dom[3], &dom[2], &dom[1], params.minGradient, &F.ghk);
+    chain(geometry, F.fields, &dom[3], &dom[2], &dom[1], params.minGradient, &F);
     lap(derivatives);
     timings.derivatives += derivatives;
   }
@@ -141,9 +149,11 @@ LineSet photicExtremumLines(const Geometry& geometry, const PreparedLights& ligh
   // the density stored is the interpolated |∇f| (SPEC 1.4 steps 5, 7).
   const bool anyAux = nFunctions > 1;
   detail::crossEdges(geometry, ws.crossings, [&](int a, int b, double& density) {
-    const auto& ghk = ws.functions[anyAux ? 1 + edgeRegion(lights, a, b) : 0].ghk;
-    const auto &A = ghk[a], &B = ghk[b];
-    if (!(A[0] > params.minGradient && B[0] > params.minGradient)) return -1.f;
+    const auto& F = ws.functions[anyAux ? 1 + edgeRegion(lights, a, b) : 0];
+    // Both w defined and h of opposite signs, or no crossing (the codes say
+    // so without reading (g, h, k), which are far larger).
+    if (!detail::mayCross(F.code, a, b)) return -1.f;
+    const auto &A = F.ghk[a], &B = F.ghk[b];
     float t = zeroCrossing(A[1], B[1]);
     if (t >= 0 && !((1 - t) * A[2] + t * B[2] < 0)) t = -1.f;
     density = (1 - t) * A[0] + t * B[0];

@@ -15,13 +15,13 @@ struct Camera {
   double orthoHeight = 2.2;  // orthographic: world height the image spans
 
   // Unit viewing axis, from the eye toward the target.
-  Vec3 forward() const;
+  Vec3 forward() const { return normalized(target - eye); }
   // Unit right and true-up vectors of the image plane.
   Vec3 right() const;
   Vec3 trueUp() const;
   // v_p: unit vector from p toward the viewer (perspective: toward the eye;
-  // orthographic: -forward()).
-  Vec3 toViewer(Vec3 p) const;
+  // orthographic: -forward()). Inline: line passes call it per vertex.
+  Vec3 toViewer(Vec3 p) const { return isPerspective() ? normalized(eye - p) : -forward(); }
   bool isPerspective() const { return projection == Projection::Perspective; }
 };
 

@@ -101,6 +101,12 @@ class Geometry {
   // Derivative tensor of curvatures() per vertex (curvature.h).
   const CurvatureDerivatives& curvatureDerivatives() const;
 
+  // The crease edges at a dihedral angle (degrees, in (0, 180)), ascending:
+  // interior edges whose two faces' normals make an angle above it,
+  // N0 · N1 < cos θ; faces with a zero normal (degenerate) make no crease.
+  // View-independent, so cached per angle (a per-frame caller reads the list).
+  const std::vector<int>& creaseEdges(double dihedralDegrees) const;
+
   double meanEdgeLength() const;
   // The length every line trim is scaled by (docs/feature-lines.md): rtsc's
   // feature size, rtscFeatureSize(curvatures(), boundingRadius()), so a trim

@@ -175,8 +175,9 @@ void BM_visibility(benchmark::State& state, std::string name) {
 void BM_contours_frame(benchmark::State& state, std::string name) {
   Model& m = model(name);
   int frame = 0;
+  LineWorkspace workspace;
   for (auto _ : state) {
-    const LineSet c = smoothContours(*m.geometry, view(frame++, *m.geometry));
+    const LineSet c = smoothContours(*m.geometry, view(frame++, *m.geometry), {}, &workspace);
     benchmark::DoNotOptimize(c.lines.data());
   }
 }
@@ -190,10 +191,11 @@ void BM_c_sc_frame(benchmark::State& state, std::string name) {
   suggestive.trim = defaultTrim(LineType::SuggestiveContour);
   int frame = 0;
   std::size_t vertices = 0;
+  LineWorkspace workspace;  // as a render session keeps it
   for (auto _ : state) {
     const Camera cam = view(frame++, *m.geometry);
-    const LineSet c = extractLines(LineType::Contour, *m.geometry, m.lights, cam, contours);
-    const LineSet sc = extractLines(LineType::SuggestiveContour, *m.geometry, m.lights, cam, suggestive);
+    const LineSet c = extractLines(LineType::Contour, *m.geometry, m.lights, cam, contours, &workspace);
+    const LineSet sc = extractLines(LineType::SuggestiveContour, *m.geometry, m.lights, cam, suggestive, &workspace);
     vertices = c.vertexCount() + sc.vertexCount();
     benchmark::DoNotOptimize(c.lines.data());
     benchmark::DoNotOptimize(sc.lines.data());

@@ -14,6 +14,7 @@
 #include "photic/geometry/Geometry.h"
 #include "photic/lines/trace.h"
 #include "edge_chains.h"
+#include "zero_set_buffers.h"
 
 namespace photic {
 
@@ -70,13 +71,20 @@ std::vector<Polyline> creaseContours(const Geometry& geometry, const Camera& cam
 
 }  // namespace
 
-LineSet smoothContours(const Geometry& geometry, const Camera& camera, const ContourParameters& params) {
+LineSet smoothContours(const Geometry& geometry, const Camera& camera, const ContourParameters& params,
+                       LineWorkspace* workspace) {
+  LineWorkspace local;
+  LineWorkspace::Buffers& ws = detail::zeroSetBuffers(workspace, local);
   const auto& P = geometry.mesh().positions;
   const auto& N = geometry.vertexNormals();
   const Curvatures* K = params.radialCurvatureTest ? &geometry.curvatures() : nullptr;
   const TangentFrames* frames = K ? &geometry.tangentFrames() : nullptr;
-  std::vector<double> ndotv(P.size()), radial(K ? P.size() : 0);
-  std::vector<std::uint8_t> code(P.size());
+  auto& ndotv = ws.ndotv;
+  auto& radial = ws.radial;
+  auto& code = ws.code;
+  ndotv.resize(P.size());
+  radial.resize(K ? P.size() : 0);
+  code.resize(P.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t v = r.begin(); v < r.end(); ++v) {
       const Vec3 view = camera.toViewer(P[v]);
@@ -88,7 +96,7 @@ LineSet smoothContours(const Geometry& geometry, const Camera& camera, const Con
       radial[v] = K->e[v] * a * a + 2 * K->f[v] * a * b + K->g[v] * b * b;
     }
   });
-  EdgeCrossings x;
+  EdgeCrossings& x = ws.crossings;
   detail::crossEdges(geometry, x, [&](int a, int b, double& density) {
     density = 1;
     if (!detail::mayCross(code, a, b)) return -1.f;
@@ -98,7 +106,7 @@ LineSet smoothContours(const Geometry& geometry, const Camera& camera, const Con
   });
   LineSet out;
   out.type = LineType::Contour;
-  out.lines = traceEdgeCrossings(geometry, x).lines;
+  out.lines = traceEdgeCrossings(geometry, x, std::nullopt, &ws.trace).lines;
   if (params.onCreases)
     for (Polyline& line : creaseContours(geometry, camera, params.creaseDegrees)) {
       line.strength = polylineLength(line);  // density 1, as for the zero crossings

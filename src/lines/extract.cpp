@@ -27,52 +27,59 @@ LineSet thresholded(LineSet out, const LineParameters& params) {
 }
 
 LineSet extractPel(const Geometry& g, const PreparedLights& lights, const Camera& camera, const LineParameters& params,
-                   PelWorkspace* pel) {
+                   LineWorkspace* workspace) {
   PelParameters p;
   p.threshold = params.threshold;
-  return photicExtremumLines(g, lights, camera, p, pel);
+  return photicExtremumLines(g, lights, camera, p, workspace ? &workspace->pel : nullptr);
 }
 
 LineSet extractContours(const Geometry& g, const PreparedLights&, const Camera& camera, const LineParameters& params,
-                        PelWorkspace*) {
-  return thresholded(smoothContours(g, camera, params.contours), params);
+                        LineWorkspace* workspace) {
+  return thresholded(smoothContours(g, camera, params.contours, workspace), params);
 }
 
 LineSet extractMeshContours(const Geometry& g, const PreparedLights&, const Camera& camera,
-                            const LineParameters& params, PelWorkspace*) {
+                            const LineParameters& params, LineWorkspace*) {
   return thresholded(meshContours(g, camera), params);
 }
 
 // Suggestive contours and highlights and principal highlights share their
 // parameters: the trim is the derivative (or highlight) threshold.
-template <LineSet (*F)(const Geometry&, const Camera&, const SuggestiveParameters&)>
-LineSet extractSuggestive(const Geometry& g, const PreparedLights&, const Camera& camera,
-                          const LineParameters& params, PelWorkspace*) {
+SuggestiveParameters suggestiveParameters(const LineParameters& params) {
   SuggestiveParameters p;
   p.derivativeThreshold = p.highlightThreshold = params.trim;
-  return thresholded(F(g, camera, p), params);
+  return p;
+}
+template <LineSet (*F)(const Geometry&, const Camera&, const SuggestiveParameters&, LineWorkspace*)>
+LineSet extractSuggestive(const Geometry& g, const PreparedLights&, const Camera& camera,
+                          const LineParameters& params, LineWorkspace* workspace) {
+  return thresholded(F(g, camera, suggestiveParameters(params), workspace), params);
+}
+LineSet extractPrincipalHighlights(const Geometry& g, const PreparedLights&, const Camera& camera,
+                                   const LineParameters& params, LineWorkspace*) {
+  return thresholded(principalHighlights(g, camera, suggestiveParameters(params)), params);
 }
 
 LineSet extractApparentRidges(const Geometry& g, const PreparedLights&, const Camera& camera,
-                              const LineParameters& params, PelWorkspace*) {
+                              const LineParameters& params, LineWorkspace*) {
   ApparentRidgeParameters p;
   p.curvatureThreshold = params.trim;
   return thresholded(apparentRidges(g, camera, p), params);
 }
 
 LineSet extractBoundaries(const Geometry& g, const PreparedLights&, const Camera&, const LineParameters& params,
-                          PelWorkspace*) {
+                          LineWorkspace*) {
   return thresholded(boundaries(g), params);
 }
 
 LineSet extractCreases(const Geometry& g, const PreparedLights&, const Camera&, const LineParameters& params,
-                       PelWorkspace*) {
+                       LineWorkspace*) {
   return thresholded(creases(g, params.trim), params);
 }
 
 template <LineSet (*F)(const Geometry&, const RidgeParameters&)>
 LineSet extractRidges(const Geometry& g, const PreparedLights&, const Camera&, const LineParameters& params,
-                      PelWorkspace*) {
+                      LineWorkspace*) {
   RidgeParameters p;
   p.trim = params.trim;
   return thresholded(F(g, p), params);
@@ -80,12 +87,12 @@ LineSet extractRidges(const Geometry& g, const PreparedLights&, const Camera&, c
 
 template <LineSet (*F)(const Geometry&)>
 LineSet extractCurvatureZeros(const Geometry& g, const PreparedLights&, const Camera&, const LineParameters& params,
-                              PelWorkspace*) {
+                              LineWorkspace*) {
   return thresholded(F(g), params);
 }
 
 LineSet extractIsophotes(const Geometry& g, const PreparedLights& lights, const Camera& camera,
-                         const LineParameters& params, PelWorkspace*) {
+                         const LineParameters& params, LineWorkspace*) {
   return thresholded(
       isophotes(g, camera, lights.rig.main, params.levels.empty() ? defaultIsophoteLevels() : params.levels), params);
 }
@@ -137,7 +144,7 @@ std::vector<LineTypeInfo> buildTable() {
                .color = "#8a5a00", .threshold = kUpperQuarter,
                .trimMeaning = "minimum -D_w'D_w'(n.v) x h^2 (h = rtsc's feature size)", .trimUnit = kPerH,
                .trim = SuggestiveParameters{}.highlightThreshold, .sheetOrder = 4,
-               .extract = extractSuggestive<principalHighlights>});
+               .extract = extractPrincipalHighlights});
   t.push_back({.type = T::ApparentRidge, .name = "apparent-ridges", .label = "apparent ridges", .color = "#7a1fa2",
                .width = 1.4,
                .trimMeaning = "minimum (q1 x h)^2, q1 the view-dependent curvature (rtsc's ar_thresh; h = rtsc's "
@@ -220,8 +227,8 @@ bool readsLights(LineType type) {
 }
 
 LineSet extractLines(LineType type, const Geometry& geometry, const PreparedLights& lights, const Camera& camera,
-                     const LineParameters& params, PelWorkspace* pel) {
-  return lineTypeInfo(type).extract(geometry, lights, camera, params, pel);
+                     const LineParameters& params, LineWorkspace* workspace) {
+  return lineTypeInfo(type).extract(geometry, lights, camera, params, workspace);
 }
 
 }  // namespace photic

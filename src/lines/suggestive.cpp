@@ -22,6 +22,7 @@
 #include "photic/geometry/Geometry.h"
 #include "photic/lines/trace.h"
 #include "trace_chains.h"
+#include "zero_set_buffers.h"
 
 namespace photic {
 
@@ -316,12 +317,6 @@ void radialDerivative(const Geometry& geometry, const ViewField& F, const Sugges
 
 // κ_r = 0 with sign · D_ŵ κ_r · tan θ · h² > derivativeThreshold; sign = +1
 // gives suggestive contours, -1 suggestive highlights (SPEC 2).
-// The per-vertex fields the suggestive-contour test reads (radialCurvatureZeros).
-struct RadialFields {
-  std::vector<double> zero, test, ndotv;
-  std::vector<std::uint8_t> code;  // detail::signCode of zero where D_w κ_r is valid
-};
-
 // The zero set is found on II(w, w) = κ_r sin²θ, as rtsc finds it: the same
 // zeros, but linear along an edge where sin θ changes fast (the parts that
 // face the viewer), so the crossings fall where rtsc's do. The test
@@ -330,11 +325,12 @@ struct RadialFields {
 // where the interpolated num and n·v are both positive (front-facing;
 // clipToTest). A zero threshold still demands the strict sign of the
 // definition.
-RadialFields radialFields(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params,
-                          double sign) {
+// Fills ws.zero, ws.test, ws.ndotv and ws.code (signCode of the zero field
+// where D_w κ_r is valid).
+void radialFields(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params, double sign,
+                  LineWorkspace::Buffers& R) {
   const std::size_t V = geometry.vertexCount();
   const double h = geometry.featureSize(), t = params.derivativeThreshold;
-  RadialFields R;
   R.zero.resize(V);
   R.test.resize(V);
   R.ndotv.resize(V);
@@ -354,7 +350,7 @@ RadialFields radialFields(const Geometry& geometry, const Camera& camera, const 
       set(v, radialCurvatureAt(C, v, at.wu, at.ww, at.defined), at.sinTheta, analyticDwKrAt(C, D, v, at), at.ndotv,
           at.defined);
     });
-    return R;
+    return;
   }
   const ViewField F = viewField(geometry, camera, params.minSinTheta);
   const auto kr = radialCurvature(geometry.curvatures(), F);
@@ -362,22 +358,22 @@ RadialFields radialFields(const Geometry& geometry, const Camera& camera, const 
   std::vector<std::uint8_t> valid;
   numericDwKr(geometry, F, dwkr, valid);
   parallelFor(V, 4096, [&](std::size_t v) { set(v, kr[v], F.sinTheta[v], dwkr[v], F.ndotv[v], valid[v] != 0); });
-  return R;
 }
 
 // κ_r = 0 with sign · D_ŵ κ_r · tan θ · h² > derivativeThreshold; sign = +1
 // gives suggestive contours, -1 suggestive highlights (SPEC 2).
 LineSet radialCurvatureZeros(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params,
-                             double sign, LineType type) {
-  const RadialFields R = radialFields(geometry, camera, params, sign);
+                             double sign, LineType type, LineWorkspace* workspace) {
+  LineWorkspace local;
+  LineWorkspace::Buffers& R = detail::zeroSetBuffers(workspace, local);
+  radialFields(geometry, camera, params, sign, R);
   // Every crossing of the zero set is traced (where D_w κ_r is valid at both
   // ends), and each chain is cut to the test as its polyline is made.
-  EdgeCrossings x;
+  EdgeCrossings& x = R.crossings;
   detail::crossEdges(geometry, x, [&](int a, int b, double&) {
     return detail::mayCross(R.code, a, b) ? zeroCrossing(R.zero[a], R.zero[b]) : -1.f;
   });
-  TraceWorkspace workspace;
-  const detail::CrossingChains chains = detail::traceChains(geometry, x, workspace);
+  const detail::CrossingChains chains = detail::traceChains(geometry, x, R.trace);
   // The density is the dimensionless test D_ŵ κ_r tan θ h² = num / n·v + t,
   // over h, as rtsc's fading reads it.
   const double h = geometry.featureSize(), t = params.derivativeThreshold;
@@ -385,8 +381,8 @@ LineSet radialCurvatureZeros(const Geometry& geometry, const Camera& camera, con
   const auto& ev = geometry.topology().edgeVertices;
   LineSet out;
   out.type = type;
-  std::vector<LineVertex> vertices;
-  std::vector<int> entries;
+  std::vector<LineVertex>& vertices = R.vertices;
+  std::vector<int>& entries = R.entries;
   std::vector<TestSample> samples;
   for (std::size_t c = 0; c < chains.size(); ++c) {
     vertices.clear();
@@ -424,12 +420,14 @@ std::vector<double> radialCurvatureDerivatives(const Geometry& geometry, const C
   return out;
 }
 
-LineSet suggestiveContours(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params) {
-  return radialCurvatureZeros(geometry, camera, params, +1.0, LineType::SuggestiveContour);
+LineSet suggestiveContours(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params,
+                           LineWorkspace* workspace) {
+  return radialCurvatureZeros(geometry, camera, params, +1.0, LineType::SuggestiveContour, workspace);
 }
 
-LineSet suggestiveHighlights(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params) {
-  return radialCurvatureZeros(geometry, camera, params, -1.0, LineType::SuggestiveHighlight);
+LineSet suggestiveHighlights(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params,
+                             LineWorkspace* workspace) {
+  return radialCurvatureZeros(geometry, camera, params, -1.0, LineType::SuggestiveHighlight, workspace);
 }
 
 LineSet principalHighlights(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params) {

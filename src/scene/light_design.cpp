@@ -88,7 +88,7 @@ struct LineJudge {
   const Geometry& geometry;
   const DesignView& view;
   std::vector<char> faces;
-  PelWorkspace workspace;
+  LineWorkspace workspace;
 
   double operator()(const AuxiliaryLight* extra) {
     LightRig rig = view.lights;
@@ -114,9 +114,9 @@ double visibleRegionLength(const Geometry& geometry, const DesignView& view, con
                            const AuxiliaryLight* extra, PelWorkspace* workspace) {
   if (!view.occlusion) throw std::logic_error("visibleRegionLength: the view has no occlusion tester");
   LineJudge judge{geometry, view, regionFaces(geometry, region), {}};
-  if (workspace) std::swap(judge.workspace, *workspace);
+  if (workspace) std::swap(judge.workspace.pel, *workspace);
   const double length = judge(extra);
-  if (workspace) std::swap(judge.workspace, *workspace);
+  if (workspace) std::swap(judge.workspace.pel, *workspace);
   return length;
 }
 

@@ -121,7 +121,7 @@ struct RenderSession::State {
   std::optional<LightRig> rig;
   std::uint64_t lightsGeneration = 0;  // bumped by every new rig
   PreparedLights prepared;
-  PelWorkspace workspace;
+  LineWorkspace workspace;
   std::array<TypeCache, kLineTypeCount> types;
   std::optional<ShadingKey> shadingKey;
   std::shared_ptr<const RasterImage> shading;
@@ -176,7 +176,7 @@ void RenderSession::prepare(const Scene& scene) {
     s.geometryKey.reset();
     s.lightsKey.reset();
     s.rig.reset();
-    s.workspace = PelWorkspace{};
+    s.workspace = LineWorkspace{};
     s.mesh = std::move(loaded);
     s.key = key;
   }

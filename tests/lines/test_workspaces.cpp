@@ -8,7 +8,10 @@
 #include <utility>
 
 #include "photic/geometry/Geometry.h"
+#include "photic/lines/contours.h"
 #include "photic/lines/pel.h"
+#include "photic/lines/suggestive.h"
+#include "photic/lines/workspace.h"
 #include "photic/lines/trace.h"
 #include "support/analytic_meshes.h"
 #include "support/cameras.h"
@@ -17,6 +20,8 @@ using namespace photic;
 
 static_assert(!std::is_copy_constructible_v<PelWorkspace>, "two frames must not share scratch");
 static_assert(std::is_nothrow_move_constructible_v<PelWorkspace> && std::is_nothrow_move_assignable_v<PelWorkspace>);
+static_assert(!std::is_copy_constructible_v<LineWorkspace>);
+static_assert(std::is_nothrow_move_constructible_v<LineWorkspace> && std::is_nothrow_move_assignable_v<LineWorkspace>);
 static_assert(!std::is_copy_constructible_v<TraceWorkspace>);
 static_assert(std::is_nothrow_move_constructible_v<TraceWorkspace>);
 
@@ -68,6 +73,29 @@ TEST(Workspaces, PelFramesWithAnyWorkspaceEqualFramesWithout) {
   ws = std::move(moved);
   expectSameLines(photicExtremumLines(G, lit, a, params, &ws), litA);
   EXPECT_GE(ws.timings.tracing, 0.0);
+}
+
+// Contours and suggestive contours share one LineWorkspace's buffers, one
+// extraction at a time, on meshes of different sizes in turn.
+TEST(Workspaces, ZeroSetFramesWithASharedWorkspaceEqualFramesWithout) {
+  Geometry small(photic::testing::heightField(30, 30, -1, 1, -1, 1, bump));
+  Geometry large(photic::testing::heightField(70, 50, -1, 1, -1, 1, bump));
+  const Camera a = photic::testing::lookingAtOrigin(Camera::Projection::Perspective, {0.8, -0.6, 1.5});
+  const Camera b = photic::testing::lookingAtOrigin(Camera::Projection::Orthographic, {-1, 0.5, 1});
+  SuggestiveParameters numeric;
+  numeric.derivative = SuggestiveParameters::DerivativeEstimate::Numeric;
+  LineWorkspace ws;
+  for (int pass = 0; pass < 2; ++pass)
+    for (const Geometry* G : {&large, &small}) {
+      const LineSet c = smoothContours(*G, a), sc = suggestiveContours(*G, b), sh = suggestiveHighlights(*G, a, numeric);
+      ASSERT_FALSE(sc.lines.empty());
+      ASSERT_FALSE(sh.lines.empty());
+      expectSameLines(smoothContours(*G, a, {}, &ws), c);
+      expectSameLines(suggestiveContours(*G, b, {}, &ws), sc);
+      expectSameLines(suggestiveHighlights(*G, a, numeric, &ws), sh);
+    }
+  LineWorkspace moved = std::move(ws);
+  expectSameLines(suggestiveContours(small, b, {}, &moved), suggestiveContours(small, b));
 }
 
 TEST(Workspaces, TraceReportsCandidatesAndTheThresholdItApplied) {

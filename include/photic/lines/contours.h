@@ -4,6 +4,7 @@
 #include "photic/core/Camera.h"
 #include "photic/lines/LineSet.h"
 #include "photic/lines/mesh_features.h"
+#include "photic/lines/workspace.h"
 
 namespace photic {
 
@@ -42,7 +43,9 @@ struct ContourParameters {
 // onCreases the crease edges seen edge-on after them; the stored
 // gradientMagnitude is 1 so that strength equals length. Throws
 // ParameterError for creaseDegrees outside (0, 180) when onCreases is set.
-LineSet smoothContours(const Geometry& geometry, const Camera& camera, const ContourParameters& params = {});
+// `workspace` may be null.
+LineSet smoothContours(const Geometry& geometry, const Camera& camera, const ContourParameters& params = {},
+                       LineWorkspace* workspace = nullptr);
 
 // Chains of mesh edges whose two faces face opposite ways (N_T · v_p signs
 // differ). Boundary edges are not contours here.

@@ -10,6 +10,7 @@
 #include "photic/lines/contours.h"
 #include "photic/lines/pel.h"
 #include "photic/lines/strength.h"
+#include "photic/lines/workspace.h"
 
 namespace photic {
 
@@ -34,7 +35,7 @@ inline constexpr StrengthThreshold kDefaultPelThreshold{StrengthThreshold::Mode:
 
 // Extracts one line type (the row's function; extractLines calls it).
 using ExtractFunction = LineSet (*)(const Geometry& geometry, const PreparedLights& lights, const Camera& camera,
-                                    const LineParameters& params, PelWorkspace* pel);
+                                    const LineParameters& params, LineWorkspace* workspace);
 
 // Everything a line type is, in one row of one table (src/lines/extract.cpp),
 // read by the registry functions below, the scene defaults and JSON, the
@@ -93,9 +94,9 @@ bool liesOnVisibilityBoundary(LineType type);
 bool readsCamera(LineType type);
 bool readsLights(LineType type);
 
-// Extracts one line type for one frame and applies the threshold. `pel` is the
-// PEL stage's reusable workspace (may be null).
+// Extracts one line type for one frame and applies the threshold.
+// `workspace` holds the per-frame types' reusable buffers (may be null).
 LineSet extractLines(LineType type, const Geometry& geometry, const PreparedLights& lights, const Camera& camera,
-                     const LineParameters& params, PelWorkspace* pel = nullptr);
+                     const LineParameters& params, LineWorkspace* workspace = nullptr);
 
 }  // namespace photic

@@ -16,6 +16,7 @@
 #include "photic/core/Camera.h"
 #include "photic/lines/LineSet.h"
 #include "photic/lines/strength.h"
+#include "photic/lines/workspace.h"
 
 namespace photic {
 
@@ -64,10 +65,13 @@ std::vector<double> radialCurvatureDerivatives(const Geometry& geometry, const C
 
 // κ_r = 0, D_w κ_r > 0, n·v > 0. Strength density = h · D_ŵ κ_r tan θ
 // (1/length, so a line's strength is dimensionless like a PEL's).
-LineSet suggestiveContours(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params = {});
+// `workspace` may be null (here and for suggestiveHighlights).
+LineSet suggestiveContours(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params = {},
+                           LineWorkspace* workspace = nullptr);
 
 // κ_r = 0, D_w κ_r < 0, n·v > 0. Strength density = -h · D_ŵ κ_r tan θ.
-LineSet suggestiveHighlights(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params = {});
+LineSet suggestiveHighlights(const Geometry& geometry, const Camera& camera, const SuggestiveParameters& params = {},
+                             LineWorkspace* workspace = nullptr);
 
 // Maxima of n·v along w': D_{w'}(n·v) = 0 and D_{w'}D_{w'}(n·v) < 0, n·v > 0.
 // Strength density = -h · D_{w'}D_{w'}(n·v).

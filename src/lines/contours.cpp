@@ -97,9 +97,9 @@ LineSet smoothContours(const Geometry& geometry, const Camera& camera, const Con
     }
   });
   EdgeCrossings& x = ws.crossings;
-  detail::crossEdges(geometry, x, [&](int a, int b, double& density) {
+  auto candidate = [&](int a, int b) { return detail::mayCross(code, a, b); };
+  detail::crossCandidateEdges(geometry, x, candidate, [&](int a, int b, double& density) {
     density = 1;
-    if (!detail::mayCross(code, a, b)) return -1.f;
     const float t = zeroCrossing(ndotv[a], ndotv[b]);
     if (t < 0 || !K) return t;
     return (1 - t) * radial[a] + t * radial[b] >= 0 ? t : -1.f;

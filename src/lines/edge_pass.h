@@ -1,6 +1,8 @@
 // The per-edge pass every zero-set line type shares (SPEC 1.4 step 5): one
 // parallel loop over the mesh edges that fills EdgeCrossings for the tracer.
 #pragma once
+#include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -34,6 +36,38 @@ void crossEdges(const Geometry& geometry, EdgeCrossings& x, Cross&& cross) {
     const float t = cross(topo.edgeVertices[e][0], topo.edgeVertices[e][1], density);
     x.t[e] = t;
     x.gradientMagnitude[e] = t >= 0 ? float(density) : 0.f;
+  });
+}
+
+// crossEdges in two passes, for fields whose zero set crosses a good part of
+// the edges (PELs: h changes sign on a quarter of them): first `candidate(a,
+// b)`, a cheap test that must hold wherever cross keeps a crossing, for every
+// edge without a branch on its answer (a branch would be mispredicted on
+// every few edges), then cross only on the candidates. Same result as
+// crossEdges(geometry, x, cross).
+template <class Candidate, class Cross>
+void crossCandidateEdges(const Geometry& geometry, EdgeCrossings& x, Candidate&& candidate, Cross&& cross) {
+  const auto& topo = geometry.topology();
+  const std::size_t E = topo.edgeCount(), W = (E + 63) / 64;
+  x.t.resize(E);
+  x.gradientMagnitude.resize(E);
+  // 64 edges at a time: their candidate bits, then cross on the set bits.
+  parallelFor(W, 64, [&](std::size_t w) {
+    std::uint64_t word = 0;
+    const std::size_t begin = w * 64, n = std::min<std::size_t>(64, E - begin);
+    for (std::size_t j = 0; j < n; ++j) {
+      const auto& ev = topo.edgeVertices[begin + j];
+      word |= std::uint64_t(candidate(ev[0], ev[1])) << j;
+      x.t[begin + j] = -1.f;
+      x.gradientMagnitude[begin + j] = 0.f;
+    }
+    for (; word; word &= word - 1) {
+      const std::size_t e = begin + std::countr_zero(word);
+      double density = 0;
+      const float t = cross(topo.edgeVertices[e][0], topo.edgeVertices[e][1], density);
+      x.t[e] = t;
+      x.gradientMagnitude[e] = t >= 0 ? float(density) : 0.f;
+    }
   });
 }
 

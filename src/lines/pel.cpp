@@ -148,11 +148,14 @@ LineSet photicExtremumLines(const Geometry& geometry, const PreparedLights& ligh
   // maximum of |∇f| along w), both ends evaluated with the edge's function;
   // the density stored is the interpolated |∇f| (SPEC 1.4 steps 5, 7).
   const bool anyAux = nFunctions > 1;
-  detail::crossEdges(geometry, ws.crossings, [&](int a, int b, double& density) {
-    const auto& F = ws.functions[anyAux ? 1 + edgeRegion(lights, a, b) : 0];
-    // Both w defined and h of opposite signs, or no crossing (the codes say
-    // so without reading (g, h, k), which are far larger).
-    if (!detail::mayCross(F.code, a, b)) return -1.f;
+  auto function = [&](int a, int b) -> const PelWorkspace::Buffers::Function& {
+    return ws.functions[anyAux ? 1 + edgeRegion(lights, a, b) : 0];
+  };
+  // Both w defined and h of opposite signs, or no crossing: the codes say so
+  // without reading (g, h, k), which are far larger.
+  auto candidate = [&](int a, int b) { return detail::mayCross(function(a, b).code, a, b); };
+  detail::crossCandidateEdges(geometry, ws.crossings, candidate, [&](int a, int b, double& density) {
+    const auto& F = function(a, b);
     const auto &A = F.ghk[a], &B = F.ghk[b];
     float t = zeroCrossing(A[1], B[1]);
     if (t >= 0 && !((1 - t) * A[2] + t * B[2] < 0)) t = -1.f;

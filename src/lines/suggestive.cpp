@@ -370,9 +370,9 @@ LineSet radialCurvatureZeros(const Geometry& geometry, const Camera& camera, con
   // Every crossing of the zero set is traced (where D_w κ_r is valid at both
   // ends), and each chain is cut to the test as its polyline is made.
   EdgeCrossings& x = R.crossings;
-  detail::crossEdges(geometry, x, [&](int a, int b, double&) {
-    return detail::mayCross(R.code, a, b) ? zeroCrossing(R.zero[a], R.zero[b]) : -1.f;
-  });
+  detail::crossCandidateEdges(
+      geometry, x, [&](int a, int b) { return detail::mayCross(R.code, a, b); },
+      [&](int a, int b, double&) { return zeroCrossing(R.zero[a], R.zero[b]); });
   const detail::CrossingChains chains = detail::traceChains(geometry, x, R.trace);
   // The density is the dimensionless test D_ŵ κ_r tan θ h² = num / n·v + t,
   // over h, as rtsc's fading reads it.

@@ -73,11 +73,6 @@ LineSet lineSetOf(LineType type, TracedLines&& traced) {
 namespace {
 using Buffers = TraceWorkspace::Buffers;
 
-// How many iterations ahead the random loads of a sparse pass are
-// prefetched: every frame streams more than the caches hold, so the mesh
-// arrays it comes back to are in memory, at a few hundred cycles a load.
-constexpr std::size_t kAhead = 16;
-
 // The kept edges (t[e] >= 0) as bits, their running counts and, in
 // increasing order, their indices. Parallel by blocks of words, deterministic.
 void findKept(const std::vector<float>& t, Buffers& ws) {
@@ -108,13 +103,8 @@ void linkKept(const Geometry& geometry, Buffers& ws) {
   ws.link.resize(K);
   if (ws.slot.size() != topo.edgeCount()) ws.slot.assign(topo.edgeCount(), -1);
   for (std::size_t i = 0; i < K; ++i) ws.slot[ws.kept[i]] = int(i);
-  auto body = [&](std::size_t i) {
+  parallelFor(K, 2048, [&](std::size_t i) {
     const int e = ws.kept[i];
-    if (i + kAhead < K) {
-      const int ahead = ws.kept[i + kAhead];
-      __builtin_prefetch(&topo.edgeWings[ahead]);
-      __builtin_prefetch(&topo.edgeFaces[ahead]);
-    }
     Buffers::Link& L = ws.link[i];
     L.ownFace = topo.edgeFaces[e][0];
     for (int s = 0; s < 2; ++s) {
@@ -135,8 +125,7 @@ void linkKept(const Geometry& geometry, Buffers& ws) {
       L.next[s] = two * (otherOrNone + 1) - 1;
       L.face[s] = two * (f + 1) - 1;
     }
-  };
-  for (std::size_t i = 0; i < K; ++i) body(i);
+  });
   for (std::size_t i = 0; i < K; ++i) ws.slot[ws.kept[i]] = -1;
 }
 

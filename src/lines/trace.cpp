@@ -57,8 +57,6 @@ struct TraceWorkspace::Buffers {
     x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0full;
     return int((x * 0x0101010101010101ull) >> 56);
   }
-  // Whether edge e is kept (0 or 1).
-  int keptBit(int e) const { return int((keptBits[std::size_t(e) >> 6] >> (e & 63)) & 1); }
 };
 
 LineSet lineSetOf(LineType type, TracedLines&& traced) {
@@ -95,36 +93,49 @@ void findKept(const std::vector<float>& t, Buffers& ws) {
   });
 }
 
-// Through each of a kept crossing's edge's faces, the neighbouring kept
-// crossing when that face holds exactly two.
-void linkKept(const Geometry& geometry, Buffers& ws) {
-  const auto& topo = geometry.topology();
-  const std::size_t K = ws.kept.size();
-  ws.link.resize(K);
-  if (ws.slot.size() != topo.edgeCount()) ws.slot.assign(topo.edgeCount(), -1);
-  for (std::size_t i = 0; i < K; ++i) ws.slot[ws.kept[i]] = int(i);
-  parallelFor(K, 2048, [&](std::size_t i) {
-    const int e = ws.kept[i];
-    Buffers::Link& L = ws.link[i];
-    L.ownFace = topo.edgeFaces[e][0];
+// The links of kept crossings begin .. end. Plain arrays and a plain loop:
+// written as a parallel loop's body over the workspace's vectors, the
+// compiler reloaded their data pointers after every store (10 % of a
+// one-thread frame).
+void linkRange(std::size_t begin, std::size_t end, const int* kept, const std::uint64_t* keptBits, const int* slot,
+               const std::array<int, 2>* edgeFaces, const std::array<int, 4>* edgeWings, Buffers::Link* link) {
+  auto keptBit = [&](int e) { return int((keptBits[std::size_t(e) >> 6] >> (e & 63)) & 1); };
+  for (std::size_t i = begin; i < end; ++i) {
+    const int e = kept[i];
+    Buffers::Link& L = link[i];
+    L.ownFace = edgeFaces[e][0];
     for (int s = 0; s < 2; ++s) {
-      const int f = topo.edgeFaces[e][s];
+      const int f = edgeFaces[e][s];
       L.next[s] = L.face[s] = -1;
       if (f < 0) continue;
       // e itself is kept; the face holds two when exactly one wing is (or e
       // twice, on a degenerate face). Whether a wing is kept is as good as
       // random, so this is written without branches on it.
-      const int w0 = topo.edgeWings[e][2 * s], w1 = topo.edgeWings[e][2 * s + 1];
-      const int k0 = ws.keptBit(w0), k1 = ws.keptBit(w1);
+      const int w0 = edgeWings[e][2 * s], w1 = edgeWings[e][2 * s + 1];
+      const int k0 = keptBit(w0), k1 = keptBit(w1);
       // With m ∈ {0, 1}, m ? x : y is m x + (1 − m) y: no jump to mispredict.
       const int m1 = k1 & int(w1 != e);
-      const int other = ws.slot[m1 * w1 + (1 - m1) * w0];  // -1 unless kept
+      const int other = slot[m1 * w1 + (1 - m1) * w0];  // -1 unless kept
       const int m0 = k0 & int(w0 != e);
       const int otherOrNone = (m1 | m0) * (other + 1) - 1;
       const int two = int(k0 + k1 == 1);
       L.next[s] = two * (otherOrNone + 1) - 1;
       L.face[s] = two * (f + 1) - 1;
     }
+  }
+}
+
+// Through each of a kept crossing's edge's faces, the neighbouring kept
+// crossing when that face holds exactly two.
+void linkKept(const Geometry& geometry, Buffers& ws) {
+  const auto& topo = geometry.topology();
+  const std::size_t K = ws.kept.size(), block = 4096;
+  ws.link.resize(K);
+  if (ws.slot.size() != topo.edgeCount()) ws.slot.assign(topo.edgeCount(), -1);
+  for (std::size_t i = 0; i < K; ++i) ws.slot[ws.kept[i]] = int(i);
+  parallelFor((K + block - 1) / block, 1, [&](std::size_t b) {
+    linkRange(b * block, std::min(K, (b + 1) * block), ws.kept.data(), ws.keptBits.data(), ws.slot.data(),
+              topo.edgeFaces.data(), topo.edgeWings.data(), ws.link.data());
   });
   for (std::size_t i = 0; i < K; ++i) ws.slot[ws.kept[i]] = -1;
 }

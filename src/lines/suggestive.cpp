@@ -42,23 +42,38 @@ struct ViewAt {
   double ndotv, sinTheta, wu, ww;
   bool defined;
 };
-inline ViewAt viewAt(const Geometry& geometry, const Camera& camera, double minSinTheta, std::size_t v) {
-  const auto& frames = geometry.tangentFrames();
-  const Vec3 view = camera.toViewer(geometry.mesh().positions[v]);
-  ViewAt out;
-  out.ndotv = dot(geometry.vertexNormals()[v], view);
-  // The tangential part of v_p, in frame coordinates: w = v - (n·v) n.
-  const double a = dot(view, frames.u[v]), b = dot(view, frames.w[v]);
-  const double s = std::sqrt(a * a + b * b);
-  out.defined = s > minSinTheta;
-  out.sinTheta = s;
-  out.wu = out.defined ? a / s : 0;
-  out.ww = out.defined ? b / s : 0;
-  return out;
-}
+// ViewAt per vertex, the geometry's arrays looked up once.
+struct ViewSampler {
+  const std::vector<Vec3>& P;
+  const std::vector<Vec3>& N;
+  const TangentFrames& frames;
+  const Camera& camera;
+  double minSinTheta;
+
+  ViewSampler(const Geometry& geometry, const Camera& camera, double minSinTheta)
+      : P(geometry.mesh().positions),
+        N(geometry.vertexNormals()),
+        frames(geometry.tangentFrames()),
+        camera(camera),
+        minSinTheta(minSinTheta) {}
+  ViewAt operator()(std::size_t v) const {
+    const Vec3 view = camera.toViewer(P[v]);
+    ViewAt out;
+    out.ndotv = dot(N[v], view);
+    // The tangential part of v_p, in frame coordinates: w = v - (n·v) n.
+    const double a = dot(view, frames.u[v]), b = dot(view, frames.w[v]);
+    const double s = std::sqrt(a * a + b * b);
+    out.defined = s > minSinTheta;
+    out.sinTheta = s;
+    out.wu = out.defined ? a / s : 0;
+    out.ww = out.defined ? b / s : 0;
+    return out;
+  }
+};
 
 ViewField viewField(const Geometry& geometry, const Camera& camera, double minSinTheta) {
   const std::size_t V = geometry.vertexCount();
+  const ViewSampler viewAt(geometry, camera, minSinTheta);
   ViewField F;
   F.ndotv.resize(V);
   F.sinTheta.resize(V);
@@ -66,7 +81,7 @@ ViewField viewField(const Geometry& geometry, const Camera& camera, double minSi
   F.ww.resize(V);
   F.defined.resize(V);
   parallelFor(V, 4096, [&](std::size_t v) {
-    const ViewAt at = viewAt(geometry, camera, minSinTheta, v);
+    const ViewAt at = viewAt(v);
     F.ndotv[v] = at.ndotv;
     F.sinTheta[v] = at.sinTheta;
     F.defined[v] = at.defined;
@@ -179,13 +194,20 @@ bool passInterval(const TestSample& a, const TestSample& b, double minNdotV, Pas
 // Splits one traced polyline (vertices V, closed or not) into the pieces
 // where the test holds, appended to `out`. S gives num and n·v at each
 // vertex; `density` the strength density at a point from them.
+// `scratch` is reused from line to line.
+struct ClipScratch {
+  std::vector<PassInterval> interval;
+  std::vector<std::uint8_t> pass;
+};
 template <class Density>
 void clipToTest(const std::vector<LineVertex>& V, bool closed, const std::vector<TestSample>& S, double minNdotV,
-                Density&& density, std::vector<Polyline>& out) {
+                Density&& density, ClipScratch& scratch, std::vector<Polyline>& out) {
   {
     const std::size_t n = V.size(), segs = closed ? n : n - 1;
-    std::vector<PassInterval> I(segs);
-    std::vector<std::uint8_t> pass(segs);
+    auto& I = scratch.interval;
+    auto& pass = scratch.pass;
+    I.resize(segs);
+    pass.resize(segs);
     std::size_t firstBreak = segs;
     for (std::size_t k = 0; k < segs; ++k) {
       pass[k] = passInterval(S[k], S[(k + 1) % n], minNdotV, I[k]);
@@ -345,8 +367,9 @@ void radialFields(const Geometry& geometry, const Camera& camera, const Suggesti
     // Every quantity is per vertex: one pass, no intermediate arrays.
     const auto& C = geometry.curvatures();
     const auto& D = geometry.curvatureDerivatives();
+    const ViewSampler viewAt(geometry, camera, params.minSinTheta);
     parallelFor(V, 4096, [&](std::size_t v) {
-      const ViewAt at = viewAt(geometry, camera, params.minSinTheta, v);
+      const ViewAt at = viewAt(v);
       set(v, radialCurvatureAt(C, v, at.wu, at.ww, at.defined), at.sinTheta, analyticDwKrAt(C, D, v, at), at.ndotv,
           at.defined);
     });
@@ -384,6 +407,7 @@ LineSet radialCurvatureZeros(const Geometry& geometry, const Camera& camera, con
   std::vector<LineVertex>& vertices = R.vertices;
   std::vector<int>& entries = R.entries;
   std::vector<TestSample> samples;
+  ClipScratch scratch;
   for (std::size_t c = 0; c < chains.size(); ++c) {
     vertices.clear();
     entries.clear();
@@ -397,7 +421,7 @@ LineSet radialCurvatureZeros(const Geometry& geometry, const Camera& camera, con
       const int a = ev[e][0], b = ev[e][1];
       samples[j] = {(1 - u) * R.test[a] + u * R.test[b], (1 - u) * R.ndotv[a] + u * R.ndotv[b]};
     }
-    clipToTest(vertices, chains.closed[c] != 0, samples, std::max(params.minNdotV, 0.0), density, out.lines);
+    clipToTest(vertices, chains.closed[c] != 0, samples, std::max(params.minNdotV, 0.0), density, scratch, out.lines);
   }
   out.lines.erase(std::remove_if(out.lines.begin(), out.lines.end(),
                                  [](const Polyline& p) { return p.vertices.size() < 2; }),

@@ -61,12 +61,15 @@ double resolveThreshold(const StrengthThreshold& t, const std::vector<Polyline>&
 double resolveThreshold(const StrengthThreshold& t, std::vector<double> s) {
   if (t.mode == StrengthThreshold::Mode::Absolute) return t.value;
   if (s.empty()) return 0;
-  std::sort(s.begin(), s.end());
-  // Linear interpolation between order statistics.
+  // Linear interpolation between order statistics i and i + 1, found by
+  // selection (linear) rather than by sorting every strength.
   const double pos = t.value / 100.0 * double(s.size() - 1);
-  const std::size_t i = std::size_t(std::floor(pos));
+  const std::size_t i = std::min(s.size() - 1, std::size_t(std::floor(pos)));
   const double frac = pos - double(i);
-  return i + 1 < s.size() ? s[i] * (1 - frac) + s[i + 1] * frac : s.back();
+  std::nth_element(s.begin(), s.begin() + std::ptrdiff_t(i), s.end());
+  if (i + 1 >= s.size()) return s[i];
+  const double next = *std::min_element(s.begin() + std::ptrdiff_t(i) + 1, s.end());
+  return s[i] * (1 - frac) + next * frac;
 }
 
 double applyThreshold(std::vector<Polyline>& lines, const StrengthThreshold& t) {

@@ -182,6 +182,9 @@ void walkChains(Buffers& ws) {
 }
 // Point, normal and density of every chain entry, in chain order, so that
 // strengths and polylines read them in sequence.
+// How far ahead placeChainEntries prefetches.
+constexpr std::size_t kAhead = 12;
+
 void placeChainEntries(const Geometry& geometry, const EdgeCrossings& crossings, Buffers& ws) {
   const auto& ev = geometry.topology().edgeVertices;
   const auto& P = geometry.mesh().positions;
@@ -193,14 +196,25 @@ void placeChainEntries(const Geometry& geometry, const EdgeCrossings& crossings,
   // In edge order (the lower end vertices ascend), writing each to its entry.
   ws.entry.assign(K, -1);
   for (std::size_t k = 0; k < n; ++k) ws.entry[ws.chainNode[k]] = int(k);
-  parallelFor(K, 2048, [&](std::size_t i) {
-    const int k = ws.entry[i];
-    if (k < 0) return;
-    const int e = ws.kept[i];
-    const double t = crossings.t[e];
-    ws.position[k] = (1 - t) * P[ev[e][0]] + t * P[ev[e][1]];
-    ws.normal[k] = normalized((1 - t) * N[ev[e][0]] + t * N[ev[e][1]]);
-    ws.density[k] = crossings.gradientMagnitude[e];
+  const std::size_t block = 4096;
+  parallelFor((K + block - 1) / block, 1, [&](std::size_t b) {
+    const std::size_t end = std::min(K, (b + 1) * block);
+    for (std::size_t i = b * block; i < end; ++i) {
+      // The far ends' points and normals are scattered over the mesh and,
+      // after the derivative passes, out of cache: ask for them early.
+      if (i + kAhead < end) {
+        const int ahead = ev[ws.kept[i + kAhead]][1];
+        __builtin_prefetch(&P[ahead]);
+        __builtin_prefetch(&N[ahead]);
+      }
+      const int k = ws.entry[i];
+      if (k < 0) continue;
+      const int e = ws.kept[i];
+      const double t = crossings.t[e];
+      ws.position[k] = (1 - t) * P[ev[e][0]] + t * P[ev[e][1]];
+      ws.normal[k] = normalized((1 - t) * N[ev[e][0]] + t * N[ev[e][1]]);
+      ws.density[k] = crossings.gradientMagnitude[e];
+    }
   });
 }
 }  // namespace

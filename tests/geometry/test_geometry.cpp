@@ -2,6 +2,8 @@
 // bilateral normal smoothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <random>
 
@@ -109,4 +111,56 @@ TEST(NormalSmoothing, BilateralFilterRemovesNoiseAndKeepsCreases) {
     if (p.x < -0.15 && p.x > -0.25 && std::abs(p.y) < 0.5)
       EXPECT_GT(dot(r.vertexNormals()[v], flank), std::cos(0.12)) << "x=" << p.x;
   }
+}
+
+// The wings of an edge are the other two edges of each of its faces, in the
+// face's own order, and none where there is no face (the boundary).
+TEST(Topology, EdgeWingsAreTheOtherEdgesOfEachFace) {
+  for (const TriMesh& mesh : {icosphere(2), heightField(9, 7, -1, 1, -1, 1, [](double x, double y) { return x * y; })}) {
+    Geometry G(mesh);
+    const auto& t = G.topology();
+    ASSERT_EQ(t.edgeWings.size(), t.edgeCount());
+    std::size_t boundarySides = 0;
+    for (std::size_t e = 0; e < t.edgeCount(); ++e)
+      for (int s = 0; s < 2; ++s) {
+        const int f = t.edgeFaces[e][s];
+        const int w0 = t.edgeWings[e][2 * s], w1 = t.edgeWings[e][2 * s + 1];
+        if (f < 0) {
+          EXPECT_EQ(w0, -1);
+          EXPECT_EQ(w1, -1);
+          ++boundarySides;
+          continue;
+        }
+        std::vector<int> others;
+        for (int j = 0; j < 3; ++j)
+          if (t.faceEdges[f][j] != int(e)) others.push_back(t.faceEdges[f][j]);
+        ASSERT_EQ(others.size(), 2u);
+        EXPECT_EQ(w0, others[0]);
+        EXPECT_EQ(w1, others[1]);
+        // Each wing shares exactly one vertex with e.
+        for (int w : {w0, w1}) {
+          const auto &a = t.edgeVertices[e], &b = t.edgeVertices[w];
+          EXPECT_EQ(int(a[0] == b[0]) + int(a[0] == b[1]) + int(a[1] == b[0]) + int(a[1] == b[1]), 1);
+        }
+      }
+    EXPECT_EQ(boundarySides > 0, mesh.faces.size() != icosphere(2).faces.size());
+  }
+}
+
+// A roof, z = |x|, folds by 90° along x = 0: its crease edges at 30° are
+// exactly the edges on that line; at 100° there are none; each angle's list
+// is computed once.
+TEST(Geometry, CreaseEdgesAreTheFoldCachedPerAngle) {
+  Geometry roof(heightField(20, 10, -1, 1, -1, 1, [](double x, double) { return std::abs(x); }));
+  const auto& t = roof.topology();
+  const auto& P = roof.mesh().positions;
+  const std::vector<int>& at30 = roof.creaseEdges(30);
+  std::vector<int> onFold;
+  for (std::size_t e = 0; e < t.edgeCount(); ++e)
+    if (std::abs(P[t.edgeVertices[e][0]].x) < 1e-12 && std::abs(P[t.edgeVertices[e][1]].x) < 1e-12) onFold.push_back(int(e));
+  ASSERT_EQ(onFold.size(), 10u);
+  EXPECT_EQ(at30, onFold);
+  EXPECT_TRUE(roof.creaseEdges(100).empty());
+  EXPECT_EQ(&roof.creaseEdges(30), &at30);
+  EXPECT_TRUE(std::is_sorted(at30.begin(), at30.end()));
 }

@@ -408,20 +408,32 @@ LineSet radialCurvatureZeros(const Geometry& geometry, const Camera& camera, con
   std::vector<int>& entries = R.entries;
   std::vector<TestSample> samples;
   ClipScratch scratch;
+  const double minNdotV = std::max(params.minNdotV, 0.0);
+  std::vector<TestSample> raw;
   for (std::size_t c = 0; c < chains.size(); ++c) {
+    // num and n·v at each crossing of the chain, interpolated along its edge.
+    const int first = chains.start[c], n = chains.start[c + 1] - first;
+    raw.resize(n);
+    bool anyNum = false, anyDen = false;
+    for (int j = 0; j < n; ++j) {
+      const int e = chains.edge[chains.node[first + j]];
+      const double u = x.t[e];
+      const int a = ev[e][0], b = ev[e][1];
+      raw[j] = {(1 - u) * R.test[a] + u * R.test[b], (1 - u) * R.ndotv[a] + u * R.ndotv[b]};
+      anyNum = anyNum || raw[j].num > 0;
+      anyDen = anyDen || raw[j].den > minNdotV;
+    }
+    // A segment passes only where some end has num > 0 and some end n·v
+    // above the bound (passInterval): a chain with neither anywhere draws
+    // nothing, so its polyline is not made (most chains face away).
+    if (!(anyNum && anyDen)) continue;
     vertices.clear();
     entries.clear();
     detail::chainVertices(chains, c, vertices, &entries);
     if (vertices.size() < 2) continue;
-    // num and n·v at each vertex, interpolated along the vertex's own edge.
     samples.resize(entries.size());
-    for (std::size_t j = 0; j < entries.size(); ++j) {
-      const int e = chains.edge[chains.node[entries[j]]];
-      const double u = x.t[e];
-      const int a = ev[e][0], b = ev[e][1];
-      samples[j] = {(1 - u) * R.test[a] + u * R.test[b], (1 - u) * R.ndotv[a] + u * R.ndotv[b]};
-    }
-    clipToTest(vertices, chains.closed[c] != 0, samples, std::max(params.minNdotV, 0.0), density, scratch, out.lines);
+    for (std::size_t j = 0; j < entries.size(); ++j) samples[j] = raw[entries[j] - first];
+    clipToTest(vertices, chains.closed[c] != 0, samples, minNdotV, density, scratch, out.lines);
   }
   out.lines.erase(std::remove_if(out.lines.begin(), out.lines.end(),
                                  [](const Polyline& p) { return p.vertices.size() < 2; }),

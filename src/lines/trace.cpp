@@ -6,10 +6,12 @@
 // The sequential walk then only follows a compact neighbour table, and
 // strengths and polylines are built in parallel again, one slot per chain.
 //
-// Which edges are kept is a bit per edge with a running count per 64-bit
-// word, so "is edge o kept, and which kept crossing is it" is a popcount in a
-// table of E/8 + E/16 bytes that stays in cache, where a slot per edge
-// (4 bytes each) did not (docs/performance.md, issue 8).
+// Which edges are kept is a bit per edge (E/8 bytes, in cache); a crossing's
+// neighbours are found through its edge's wings (MeshTopology::edgeWings, read
+// in edge order) without a branch on whether they are kept, which is as good
+// as random; the neighbour's index comes from a per-edge slot table that is
+// set and reset entry by entry, never cleared whole (docs/performance.md,
+// issue 8).
 #include "photic/lines/trace.h"
 
 #include <algorithm>

@@ -202,69 +202,67 @@ struct ClipScratch {
 template <class Density>
 void clipToTest(const std::vector<LineVertex>& V, bool closed, const std::vector<TestSample>& S, double minNdotV,
                 Density&& density, ClipScratch& scratch, std::vector<Polyline>& out) {
-  {
-    const std::size_t n = V.size(), segs = closed ? n : n - 1;
-    auto& I = scratch.interval;
-    auto& pass = scratch.pass;
-    I.resize(segs);
-    pass.resize(segs);
-    std::size_t firstBreak = segs;
-    for (std::size_t k = 0; k < segs; ++k) {
-      pass[k] = passInterval(S[k], S[(k + 1) % n], minNdotV, I[k]);
-      if (firstBreak == segs && !(pass[k] && I[k].lo == 0 && I[k].hi == 1)) firstBreak = k;
+  const std::size_t n = V.size(), segs = closed ? n : n - 1;
+  auto& I = scratch.interval;
+  auto& pass = scratch.pass;
+  I.resize(segs);
+  pass.resize(segs);
+  std::size_t firstBreak = segs;
+  for (std::size_t k = 0; k < segs; ++k) {
+    pass[k] = passInterval(S[k], S[(k + 1) % n], minNdotV, I[k]);
+    if (firstBreak == segs && !(pass[k] && I[k].lo == 0 && I[k].hi == 1)) firstBreak = k;
+  }
+  if (closed && firstBreak == segs) {
+    Polyline& loop = out.emplace_back();
+    loop.closed = true;
+    loop.vertices = V;
+    for (std::size_t k = 0; k < n; ++k) loop.vertices[k].gradientMagnitude = density(S[k]);
+    return;
+  }
+  // Point at u on segment k; at a cut by n·v (tan θ → ∞) the density is
+  // taken from the piece's other end so a line's strength stays finite.
+  auto point = [&](std::size_t k, double u) {
+    const LineVertex &a = V[k], &b = V[(k + 1) % n];
+    const TestSample &sa = S[k], &sb = S[(k + 1) % n];
+    // At u = 1 the point is b, on the edge shared with the next segment:
+    // b's face (the next segment's) holds it; elsewhere segment k's face.
+    LineVertex v = u == 1 ? b : a;
+    if (u != 0 && u != 1) {
+      v.position = a.position + u * (b.position - a.position);
+      v.normal = normalized(a.normal + u * (b.normal - a.normal));
     }
-    if (closed && firstBreak == segs) {
-      Polyline& loop = out.emplace_back();
-      loop.closed = true;
-      loop.vertices = V;
-      for (std::size_t k = 0; k < n; ++k) loop.vertices[k].gradientMagnitude = density(S[k]);
-      return;
+    v.gradientMagnitude = density({sa.num + u * (sb.num - sa.num), sa.den + u * (sb.den - sa.den)});
+    return v;
+  };
+  const std::size_t first = out.size();
+  bool open = false, firstFromStart = false;
+  const std::size_t start = closed ? (firstBreak + 1) % segs : 0;
+  for (std::size_t j = 0; j < segs; ++j) {
+    const std::size_t k = (start + j) % segs;
+    if (!pass[k]) {
+      open = false;
+      continue;
     }
-    // Point at u on segment k; at a cut by n·v (tan θ → ∞) the density is
-    // taken from the piece's other end so a line's strength stays finite.
-    auto point = [&](std::size_t k, double u) {
-      const LineVertex &a = V[k], &b = V[(k + 1) % n];
-      const TestSample &sa = S[k], &sb = S[(k + 1) % n];
-      // At u = 1 the point is b, on the edge shared with the next segment:
-      // b's face (the next segment's) holds it; elsewhere segment k's face.
-      LineVertex v = u == 1 ? b : a;
-      if (u != 0 && u != 1) {
-        v.position = a.position + u * (b.position - a.position);
-        v.normal = normalized(a.normal + u * (b.normal - a.normal));
-      }
-      v.gradientMagnitude = density({sa.num + u * (sb.num - sa.num), sa.den + u * (sb.den - sa.den)});
-      return v;
-    };
-    const std::size_t first = out.size();
-    bool open = false, firstFromStart = false;
-    const std::size_t start = closed ? (firstBreak + 1) % segs : 0;
-    for (std::size_t j = 0; j < segs; ++j) {
-      const std::size_t k = (start + j) % segs;
-      if (!pass[k]) {
-        open = false;
-        continue;
-      }
-      const PassInterval& in = I[k];
-      if (!open || in.lo > 0) {
-        out.emplace_back();
-        out.back().vertices.push_back(point(k, in.lo));
-        if (j == 0 && in.lo == 0) firstFromStart = true;
-        open = true;
-      }
-      auto& run = out.back().vertices;
-      run.push_back(point(k, in.hi));
-      if (in.denCutHi) run.back().gradientMagnitude = run[run.size() - 2].gradientMagnitude;
-      if (in.denCutLo) run[run.size() - 2].gradientMagnitude = run.back().gradientMagnitude;
-      if (in.hi < 1) open = false;
+    const PassInterval& in = I[k];
+    if (!open || in.lo > 0) {
+      out.emplace_back();
+      out.back().vertices.push_back(point(k, in.lo));
+      if (j == 0 && in.lo == 0) firstFromStart = true;
+      open = true;
     }
-    // A loop's last piece that runs into its first joins it.
-    if (closed && open && firstFromStart && out.size() - first > 1) {
-      auto& last = out.back().vertices;
-      const auto& head = out[first].vertices;
-      last.insert(last.end(), head.begin() + 1, head.end());
-      out[first].vertices = std::move(last);
-      out.pop_back();
-    }
+    auto& run = out.back().vertices;
+    run.push_back(point(k, in.hi));
+    if (in.denCutHi) run.back().gradientMagnitude = run[run.size() - 2].gradientMagnitude;
+    if (in.denCutLo) run[run.size() - 2].gradientMagnitude = run.back().gradientMagnitude;
+    if (in.hi < 1) open = false;
+  }
+  // A loop's last piece that runs into its first joins it.
+  if (closed && open && firstFromStart && out.size() - first > 1) {
+    auto& last = out.back().vertices;
+    const auto& head = out[first].vertices;
+    last.insert(last.end(), head.begin() + 1, head.end());
+    out[first].vertices = std::move(last);
+    out.pop_back();
   }
 }
 
@@ -412,6 +410,10 @@ LineSet radialCurvatureZeros(const Geometry& geometry, const Camera& camera, con
   std::vector<TestSample> raw;
   for (std::size_t c = 0; c < chains.size(); ++c) {
     // num and n·v at each crossing of the chain, interpolated along its edge.
+    // A line vertex is its crossing's point, so this is the sample of the
+    // nearest crossing on its face (what was searched for before) except
+    // where distinct mesh vertices share a position and a crossing lies
+    // exactly on them.
     const int first = chains.start[c], n = chains.start[c + 1] - first;
     raw.resize(n);
     bool anyNum = false, anyDen = false;

@@ -18,11 +18,13 @@ std::size_t LineSet::vertexCount() const {
   return n;
 }
 
-double LineSet::totalLength() const {
+double totalLength(const std::vector<Polyline>& lines) {
   double total = 0;
   for (const auto& l : lines) total += polylineLength(l);
   return total;
 }
+
+double LineSet::totalLength() const { return photic::totalLength(lines); }
 
 std::string toString(LineType type) { return isAvailable(type) ? lineTypeInfo(type).name : "unknown"; }
 

@@ -19,12 +19,6 @@ double pixelLength(const std::vector<Polyline2D>& lines) {
   return total;
 }
 
-double totalLength(const std::vector<Polyline>& lines) {
-  double total = 0;
-  for (const Polyline& l : lines) total += polylineLength(l);
-  return total;
-}
-
 // The strength a fading type is measured against: the applied absolute
 // threshold, or without one the median strength of the frame's lines.
 double fadeReference(const LineSet& set) {

@@ -76,9 +76,7 @@ std::vector<Polyline> cropToFaces(const std::vector<Polyline>& lines, const std:
 }  // namespace
 
 double regionLineLength(const std::vector<Polyline>& lines, const std::vector<char>& faces) {
-  double total = 0;
-  for (const Polyline& l : cropToFaces(lines, faces)) total += polylineLength(l);
-  return total;
+  return totalLength(cropToFaces(lines, faces));
 }
 
 namespace {

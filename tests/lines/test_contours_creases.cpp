@@ -30,12 +30,6 @@ std::vector<Polyline> alongEdges(const LineSet& s) {
   return out;
 }
 
-double length(const std::vector<Polyline>& lines) {
-  double total = 0;
-  for (const Polyline& l : lines) total += polylineLength(l);
-  return total;
-}
-
 // Whether the box face with outward normal ±e_axis faces the eye.
 bool boxFaceFront(Vec3 half, int axis, double side, Vec3 eye) { return side * (eye[axis] - side * half[axis]) > 0; }
 
@@ -80,8 +74,8 @@ TEST(ContoursOnCreases, CubeOutlineIsTheHexagon) {
     const std::vector<Polyline> creased = alongEdges(s);
     ASSERT_EQ(creased.size(), 1u) << "n = " << n;
     EXPECT_TRUE(creased[0].closed);
-    EXPECT_NEAR(length(creased), outlineLength({1, 1, 1}, eye), 1e-9);
-    EXPECT_NEAR(length(creased), 12.0, 1e-9);  // six edges of length 2
+    EXPECT_NEAR(totalLength(creased), outlineLength({1, 1, 1}, eye), 1e-9);
+    EXPECT_NEAR(totalLength(creased), 12.0, 1e-9);  // six edges of length 2
     for (const Polyline& l : creased)
       for (const LineVertex& v : l.vertices) {
         EXPECT_TRUE(v.alongEdge);
@@ -104,8 +98,8 @@ TEST(ContoursOnCreases, BoxSeenAtAnAngle) {
   for (const Vec3 eye : {Vec3{0.5, 6, 4}, Vec3{-7, 0.3, -3}, Vec3{3, -4, 5}}) {
     const Geometry G(photic::testing::box(2, half));
     const std::vector<Polyline> creased = alongEdges(smoothContours(G, perspective(eye)));
-    EXPECT_NEAR(length(creased), outlineLength(half, eye), 1e-9) << eye.x << " " << eye.y << " " << eye.z;
-    EXPECT_GT(length(creased), 0);
+    EXPECT_NEAR(totalLength(creased), outlineLength(half, eye), 1e-9) << eye.x << " " << eye.y << " " << eye.z;
+    EXPECT_GT(totalLength(creased), 0);
     for (const Polyline& l : creased)
       for (const LineVertex& v : l.vertices) checkOnOutlineEdge(v.position, half, eye);
   }

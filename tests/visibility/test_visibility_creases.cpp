@@ -17,12 +17,6 @@
 namespace photic {
 namespace {
 
-double length(const std::vector<Polyline>& lines) {
-  double total = 0;
-  for (const Polyline& l : lines) total += polylineLength(l);
-  return total;
-}
-
 TriMesh shifted(TriMesh m, Vec3 by) {
   for (Vec3& p : m.positions) p = p + by;
   return m;
@@ -41,8 +35,8 @@ TEST(VisibilityCreases, CubeOutlineIsVisible) {
     for (const Polyline& l : smoothContours(G, c).lines)
       if (l.vertices.front().alongEdge) creased.lines.push_back(l);
     const VisibleLines v = splitByVisibility(creased, tester, c, G.meanEdgeLength());
-    EXPECT_NEAR(length(v.visible), 12.0, 1e-9) << n;
-    EXPECT_EQ(length(v.hidden), 0.0) << n;
+    EXPECT_NEAR(totalLength(v.visible), 12.0, 1e-9) << n;
+    EXPECT_EQ(totalLength(v.hidden), 0.0) << n;
   }
 }
 
@@ -64,11 +58,11 @@ TEST(VisibilityCreases, JudgedLikeCreases) {
   asCrease.lines = asContour.lines;
   const VisibleLines a = splitByVisibility(asContour, tester, c, G.meanEdgeLength());
   const VisibleLines b = splitByVisibility(asCrease, tester, c, G.meanEdgeLength());
-  std::printf("two cubes: contours on creases %.3f visible, %.3f hidden\n", length(a.visible), length(a.hidden));
-  EXPECT_GT(length(a.hidden), 0.5) << "the front cube hides part of the back cube's outline";
-  EXPECT_GT(length(a.visible), 12.0);
-  EXPECT_DOUBLE_EQ(length(a.visible), length(b.visible));
-  EXPECT_DOUBLE_EQ(length(a.hidden), length(b.hidden));
+  std::printf("two cubes: contours on creases %.3f visible, %.3f hidden\n", totalLength(a.visible), totalLength(a.hidden));
+  EXPECT_GT(totalLength(a.hidden), 0.5) << "the front cube hides part of the back cube's outline";
+  EXPECT_GT(totalLength(a.visible), 12.0);
+  EXPECT_DOUBLE_EQ(totalLength(a.visible), totalLength(b.visible));
+  EXPECT_DOUBLE_EQ(totalLength(a.hidden), totalLength(b.hidden));
   ASSERT_EQ(a.visible.size(), b.visible.size());
   // The mixed set: the crease pieces' figures do not change when the zero
   // crossings travel with them.
@@ -76,7 +70,7 @@ TEST(VisibilityCreases, JudgedLikeCreases) {
   double creasedVisible = 0;
   for (const Polyline& l : mixed.visible)
     if (l.vertices.front().alongEdge && l.vertices.back().alongEdge) creasedVisible += polylineLength(l);
-  EXPECT_NEAR(creasedVisible, length(a.visible), 1e-9);
+  EXPECT_NEAR(creasedVisible, totalLength(a.visible), 1e-9);
 }
 
 }  // namespace

@@ -138,12 +138,6 @@ TriMesh cube() {
   return m;
 }
 
-double totalLength(const std::vector<Polyline>& lines) {
-  double s = 0;
-  for (const auto& l : lines) s += polylineLength(l);
-  return s;
-}
-
 TEST(VisibilitySides, CreasesAreSeenThroughTheWedgeOfTheirFaces) {
   // Seen from (+x, +y, +z) the cube shows three faces: of its twelve edges,
   // the three between two of them and the six between one of them and a

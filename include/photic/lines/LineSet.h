@@ -66,7 +66,9 @@ std::string toString(LineType type);  // "pel", "contours", "mesh-contours", ...
 // Only the available types (extract.h) parse; throws ParameterError otherwise.
 LineType lineTypeFromString(const std::string& s);
 
-// Length of a polyline (including the closing segment of a loop).
+// Length of a polyline (including the closing segment of a loop), and the
+// summed length of several.
 double polylineLength(const Polyline& line);
+double totalLength(const std::vector<Polyline>& lines);
 
 }  // namespace photic

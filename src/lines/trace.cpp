@@ -9,9 +9,8 @@
 // Which edges are kept is a bit per edge (E/8 bytes, in cache); a crossing's
 // neighbours are found through its edge's wings (MeshTopology::edgeWings, read
 // in edge order) without a branch on whether they are kept, which is as good
-// as random; the neighbour's index comes from a per-edge slot table that is
-// set and reset entry by entry, never cleared whole (docs/performance.md,
-// issue 8).
+// as random; the neighbour's index is its rank among the kept bits, so no
+// per-edge table is read (docs/performance.md, issue 8).
 #include "photic/lines/trace.h"
 
 #include <algorithm>
@@ -32,9 +31,6 @@ struct TraceWorkspace::Buffers {
   std::vector<std::uint64_t> keptBits;  // bit e % 64 of word e / 64: edge e is kept
   std::vector<int> keptBefore;          // kept edges in the words before this one
   std::vector<int> kept;                // kept crossing i lies on edge kept[i]
-  // slot[e]: the kept index of edge e while linking, -1 otherwise (it is
-  // reset entry by entry after each use, so no frame clears all of it).
-  std::vector<int> slot;
   std::vector<int> chainNode, chainFace, chainStart;
   // Per chain entry: the point, its normal and the stored density.
   std::vector<Vec3> position, normal;
@@ -95,14 +91,32 @@ void findKept(const std::vector<float>& t, Buffers& ws) {
   });
 }
 
+constexpr std::size_t kLinkAhead = 16;
+
 // The links of kept crossings begin .. end. Plain arrays and a plain loop:
 // written as a parallel loop's body over the workspace's vectors, the
 // compiler reloaded their data pointers after every store (10 % of a
 // one-thread frame).
-void linkRange(std::size_t begin, std::size_t end, const int* kept, const std::uint64_t* keptBits, const int* slot,
-               const std::array<int, 2>* edgeFaces, const std::array<int, 4>* edgeWings, Buffers::Link* link) {
+void linkRange(std::size_t begin, std::size_t end, const int* kept, const std::uint64_t* keptBits,
+               const int* keptBefore, const std::array<int, 2>* edgeFaces, const std::array<int, 4>* edgeWings,
+               Buffers::Link* link) {
   auto keptBit = [&](int e) { return int((keptBits[std::size_t(e) >> 6] >> (e & 63)) & 1); };
+  // The kept index of a kept edge: its rank among the kept bits. The bits and
+  // their running counts are E/8 and E/16 bytes, in L1; a per-edge table of
+  // indices (E·4 bytes) was evicted by the edge rows streaming past and
+  // missed on nearly every read.
+  auto rank = [&](int e) {
+    const std::size_t w = std::size_t(e) >> 6;
+    return keptBefore[w] + Buffers::bitCount(keptBits[w] & ((std::uint64_t(1) << (e & 63)) - 1));
+  };
   for (std::size_t i = begin; i < end; ++i) {
+    // Kept edges are a sparse subset (a quarter on PEL frames) of rows that
+    // the edge passes have pushed out of cache, too sparse for the hardware
+    // prefetcher: ask for them ahead.
+    if (i + kLinkAhead < end) {
+      __builtin_prefetch(&edgeWings[kept[i + kLinkAhead]]);
+      __builtin_prefetch(&edgeFaces[kept[i + kLinkAhead]]);
+    }
     const int e = kept[i];
     Buffers::Link& L = link[i];
     L.ownFace = edgeFaces[e][0];
@@ -117,8 +131,8 @@ void linkRange(std::size_t begin, std::size_t end, const int* kept, const std::u
       const int k0 = keptBit(w0), k1 = keptBit(w1);
       // With m ∈ {0, 1}, m ? x : y is m x + (1 − m) y: no jump to mispredict.
       const int m1 = k1 & int(w1 != e);
-      const int other = slot[m1 * w1 + (1 - m1) * w0];  // -1 unless kept
       const int m0 = k0 & int(w0 != e);
+      const int other = rank(m1 * w1 + (1 - m1) * w0);  // meaningful when m1 | m0
       const int otherOrNone = (m1 | m0) * (other + 1) - 1;
       const int two = int(k0 + k1 == 1);
       L.next[s] = two * (otherOrNone + 1) - 1;
@@ -133,13 +147,10 @@ void linkKept(const Geometry& geometry, Buffers& ws) {
   const auto& topo = geometry.topology();
   const std::size_t K = ws.kept.size(), block = 4096;
   ws.link.resize(K);
-  if (ws.slot.size() != topo.edgeCount()) ws.slot.assign(topo.edgeCount(), -1);
-  for (std::size_t i = 0; i < K; ++i) ws.slot[ws.kept[i]] = int(i);
   parallelFor((K + block - 1) / block, 1, [&](std::size_t b) {
-    linkRange(b * block, std::min(K, (b + 1) * block), ws.kept.data(), ws.keptBits.data(), ws.slot.data(),
+    linkRange(b * block, std::min(K, (b + 1) * block), ws.kept.data(), ws.keptBits.data(), ws.keptBefore.data(),
               topo.edgeFaces.data(), topo.edgeWings.data(), ws.link.data());
   });
-  for (std::size_t i = 0; i < K; ++i) ws.slot[ws.kept[i]] = -1;
 }
 
 // Chains, flat: chain c covers entries chainStart[c] .. chainStart[c+1] of

@@ -18,13 +18,18 @@ struct SampleRun {
 
 // Every maximal run of consecutive samples of one line with equal labels; on a
 // closed line a run may wrap past its end, and a closed line with one label is
-// one run. Runs in sample order of their first sample.
+// one run. Runs in sample order of their first sample. ParameterError if
+// labels.size() != samples.size() or closed.size() != lineCount().
 std::vector<SampleRun> contiguousRuns(const SampleSet& samples, const std::vector<int>& labels,
                                       const std::vector<bool>& closed);
 
 // The baseline: each line cut where the turning angle over ±window samples
-// has a local maximum above minAngle (radians), the cuts at least `window`
-// samples apart.
+// (between the directed chords p[i] − p[i−window] and p[i+window] − p[i]) has
+// a local maximum above minAngle (radians), the cuts at least `window` samples
+// apart (kept greedily, sharpest first); a cut sample starts the run after it.
+// Open lines are measured only where both chords fit; closed lines wrap, and
+// one with a single cut is one run starting there. ParameterError if
+// window < 1, minAngle is not finite or closed.size() != lineCount().
 std::vector<SampleRun> curvatureBreakRuns(const SampleSet& samples, const std::vector<bool>& closed, int window,
                                           double minAngle);
 

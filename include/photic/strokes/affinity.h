@@ -22,7 +22,8 @@ double arcLength(Vec2 pi, Vec2 oi, Vec2 pj);
 // Figure-8: p_j projected on the line through p_i along o_i; d_o = |distance
 // along that line|, d_p = distance from it;
 //   W_ij = |o_i · o_j| · exp(−(d_o + α·d_p / d_o)² / σ²),
-// 0 where d_o = 0 and d_p > 0 (the term is infinite), 1·|o_i·o_j| at p_i = p_j.
+// 0 where d_o = 0 and α·d_p > 0 (the term is infinite), |o_i·o_j| at p_i = p_j
+// (and, with α = 0, wherever d_o = 0: there is no offset term then).
 double figure8Affinity(Vec2 pi, Vec2 oi, Vec2 pj, Vec2 oj, double sigma, double alpha);
 
 struct AffinityParameters {

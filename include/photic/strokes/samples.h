@@ -45,8 +45,10 @@ struct SampleSet {
 // duplicate of its first sample). A sample's tangent is the principal
 // direction of the line's points within `tangentRadius` pixels of arc length
 // on either side (a least-squares line fit, so noise of a pixel does not turn
-// it), never reaching past the line's ends. Throws ParameterError on a
-// spacing or radius that is not finite and positive.
+// it), never reaching past the line's ends. Non-finite points are skipped
+// (the line runs on from the previous finite point); a missing depth or
+// gradientMagnitude value reads as 0. Throws ParameterError on a spacing or
+// radius that is not finite and positive.
 SampleSet resampleLines(const std::vector<StrokeInputLine>& lines, double spacing, double tangentRadius);
 
 }  // namespace photic

@@ -38,7 +38,9 @@ find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(embree 3 REQUIRED)
+# Eigen and Spectra (header-only): the strokes stage's sparse eigensolve (SPEC 4.3) and tests.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(spectra CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
@@ -63,7 +65,7 @@ target_compile_options(photic_core PRIVATE -Wall -Wextra)
 target_compile_definitions(photic_core PRIVATE _USE_MATH_DEFINES)
 target_link_libraries(photic_core
   PUBLIC TBB::tbb
-  PRIVATE OpenMeshCore OpenMeshTools nlohmann_json::nlohmann_json embree
+  PRIVATE OpenMeshCore OpenMeshTools nlohmann_json::nlohmann_json embree Eigen3::Eigen Spectra::Spectra
           OpenImageIO::OpenImageIO PkgConfig::CAIRO)
 
 if(PHOTIC_FUZZ)
@@ -74,7 +76,7 @@ endif()
 if(PHOTIC_ONLY_MODULES)
   set(PHOTIC_BUILD_BENCH OFF)
 else()
-add_executable(photic-render app/photic-render/main.cpp app/photic-render/parse.cpp)
+add_executable(photic-render app/photic-render/main.cpp app/photic-render/parse.cpp app/photic-render/stroke_flags.cpp)
 target_link_libraries(photic-render PRIVATE photic_core CLI11::CLI11)
 target_compile_options(photic-render PRIVATE -Wall -Wextra)
 add_executable(photic-compare app/photic-compare/main.cpp)

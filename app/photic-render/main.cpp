@@ -25,6 +25,7 @@
 #include "photic/scene/pipeline.h"
 #include "photic/scene/scene_io.h"
 #include "parse.h"
+#include "stroke_flags.h"
 
 namespace fs = std::filesystem;
 using namespace photic;
@@ -72,6 +73,7 @@ struct Flags {
   std::vector<std::string> lights, trims, thresholds, optimizeLights;
   bool hidden = false, rejectNonManifold = false, noWeld = false, compare = false;
   int threads = 0;
+  StrokeFlags strokes;
 };
 
 StrengthThreshold strengthThreshold(const std::string& text, const std::string& flag) {
@@ -219,6 +221,7 @@ void applyFlags(const Flags& f, CLI::App& app, Scene& scene) {
   }
   if (f.rejectNonManifold) scene.mesh.rejectNonManifold = true;
   if (f.noWeld) scene.mesh.weldVertices = false;
+  applyStrokeFlags(f.strokes, given, scene.strokes);
 }
 
 // Fails before any rendering when an output cannot be written at all.
@@ -274,6 +277,14 @@ int run(int argc, char** argv) {
                "write a comparison sheet instead: the shaded model and each line type side by side, labelled "
                "(PNG only; --size is the size of one panel, default 512x512)");
   app.add_option("--stats", f.stats, "write render statistics (JSON) to FILE");
+  app.add_flag("--strokes", f.strokes.strokes,
+               "cut the visible lines into sketchy strokes by normalized cuts (docs/strokes.md)")->group("Strokes");
+  for (const StrokeFlagInfo& info : strokeFlagTable())
+    app.add_option(info.name, f.strokes.*(info.value), info.help)->group("Strokes");
+  app.add_flag("--color-strokes", f.strokes.colorStrokes, "each stroke its own colour, to see the segmentation")
+      ->group("Strokes");
+  app.add_flag("--stroke-layers-per-type", f.strokes.layersPerType,
+               "one SVG layer per level and source line type")->group("Strokes");
   app.add_option("--save-scene", f.saveScene, "write the scene as rendered (JSON) to FILE");
 
   try {

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "light_tool.h"
+#include "strokes_job.h"
 #include "line_overlay.h"
 #include "photic/scene/history.h"
 #include "photic/scene/picking.h"
@@ -55,6 +56,7 @@ struct ViewRender {
   double renderMs = 0;  // session.render() wall time
   std::optional<std::string> emptyHint;  // why the drawing is empty (scene/empty_drawing.h), once per render
   std::uint64_t serial = 0;  // counts the renders kept, so the viewport knows a new one came
+  bool composedWithStrokes = false;  // the drawing holds the strokes (updateStrokes)
 };
 
 // The open model: its scene's history, the session that renders it, its file.
@@ -90,6 +92,14 @@ struct ViewState {
   std::uint64_t regionRevision = 0;  // bumped when the lights' regions or their display may change (markers, tints)
   std::uint64_t meshRevision = 0;    // bumped when the session holds another mesh (the GL buffers)
   ViewRender render;
+  // The strokes the view shows (updateStrokes): for which key, and the render
+  // serial they were last composed into; a cancelled key is not run again.
+  struct Strokes {
+    std::shared_ptr<const StrokeSet> set;
+    std::optional<StrokesJob::Key> key, cancelled;
+    StrokeStats stats;
+    std::uint64_t composedSerial = 0;
+  } strokes;
 };
 
 // The tools and what they work on: the brush selection and the selected
@@ -106,6 +116,7 @@ struct Tools {
   AuxiliaryLight::Type newLightType = AuxiliaryLight::Type::Spot;
   LightGoal newLightGoal = LightGoal::AddDetail;
   LightTool lightTool;  // the optimiser behind "Add light", on its worker thread
+  StrokesJob strokes;   // the view's strokes stage, on its worker thread
 };
 
 // What the commands report: banners for the window, and the counts the
@@ -192,6 +203,14 @@ bool addLightAtPixel(const Document& document, const ViewState& view, Tools& too
 // Called every frame: commits a finished optimisation, reports a failed one.
 // Returns true when a light was added.
 bool pollLightTool(AppState& state);
+
+// ---- strokes -----------------------------------------------------------------
+// Once a frame, after the view render: collects a finished strokes run, starts
+// one when the scene asks for strokes the view does not have yet (cancelling
+// one that is out of date), and composes the view's drawing with them.
+void updateStrokes(AppState& state);
+// Edits of the strokes section (one undoable command each).
+void setStrokes(AppState& state, const SceneStrokes& strokes, const std::string& name, const std::string& mergeKey = {});
 
 // ---- messages and housekeeping ----------------------------------------------
 void reportError(Feedback& feedback, const std::string& text);

@@ -299,6 +299,7 @@ int run(const Options& options, const char* argv0) {
       auto pending = beginViewRender(document, view);
       renderer.drawScene(document, view, tools, ui.view, fbH);
       endViewRender(document, view, feedback, std::move(pending));
+      updateStrokes(state);
       renderer.drawLines(view, ui.view, fbH);
       ui.layout.markers =
           renderer.drawOverlay(document, view, tools, ui.view, fbH, ImGui::GetBackgroundDrawList(), ui.hoverPixel);

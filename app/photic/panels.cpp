@@ -220,6 +220,7 @@ void drawSidePanel(Ui& ui, AppState& state, double x, double y, double width, do
   const auto tools = [](Ui&, AppState& s) { drawToolsSection(s.document, s.view, s.tools, s.feedback); };
   const std::pair<const char*, Section> sections[] = {{"Tools", tools},
                                                       {"Lines", drawLinesSection},
+                                                      {"Strokes", drawStrokesSection},
                                                       {"Lights", drawLightsSection},
                                                       {"Shading, geometry, export", drawSceneSection}};
   if (ui.scrollTo == "top") ImGui::SetScrollY(0);

@@ -82,6 +82,14 @@ void ScriptRunner::waitForLight(bool quietly) {
 void ScriptRunner::step(Ui& ui, AppState& state) {
   const Feedback& feedback = state.feedback;
   errorsBefore_ = feedback.errorCount;
+  if (waitingStrokes_) {
+    // Until the worker is idle and the view shows what it made (or it was cancelled).
+    const bool idle = !state.tools.strokes.running();
+    if (idle && (state.view.render.composedWithStrokes || state.view.strokes.cancelled)) waitingStrokes_ = false;
+    else if (++waitedFrames_ > 6000) fail("wait-strokes: no strokes after 6000 frames");
+    return;
+  }
+  waitedFrames_ = 0;
   if (waiting_) {
     pollLightTool(state);
     if (feedback.lightRunsFinished > lightRunsBefore_) {
@@ -281,6 +289,37 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
     tools.newLightGoal = lightGoalFromString(w[2]);
     lightRunsBefore_ = feedback.lightRunsFinished;
     addLightForSelection(document, tools);
+  } else if (c == "strokes") {
+    // strokes on|off, or strokes NAME VALUE for segmentation, affinity, levels,
+    // colour (on|off), sigma, spacing: the panel's edits.
+    need(1, "strokes on|off | strokes segmentation|affinity|levels|colour|sigma|spacing VALUE");
+    SceneStrokes next = document.scene().strokes;
+    StrokeParameters& p = next.parameters;
+    if (w.size() == 2) p.enabled = onOff(w[1]);
+    else if (w[1] == "segmentation") p.segmentation = segmentationFromString(w[2]);
+    else if (w[1] == "affinity") p.affinity.measure = affinityMeasureFromString(w[2]);
+    else if (w[1] == "colour") p.colorByStroke = onOff(w[2]);
+    else if (w[1] == "sigma") p.affinity.sigma = number(w[2]);
+    else if (w[1] == "spacing") p.spacing = number(w[2]);
+    else if (w[1] == "levels") {
+      p.levels.clear();
+      std::stringstream in(w[2]);
+      for (std::string k; std::getline(in, k, ',');) p.levels.push_back(integer(k));
+    } else fail("unknown strokes setting '" + w[1] + "'");
+    setStrokes(s, next, "Strokes (script)");
+  } else if (c == "wait-strokes") {
+    waitingStrokes_ = true;
+  } else if (c == "cancel-strokes") {
+    tools.strokes.cancel();
+  } else if (c == "expect-strokes") {
+    // expect-strokes none|some|N: strokes in the view's drawing.
+    need(1, "expect-strokes none|some|N");
+    std::size_t n = 0;
+    if (view.render.result)
+      for (const DrawingLayer& l : view.render.result->drawing.layers)
+        if (l.name.rfind("strokes", 0) == 0) n += l.polylines.size();
+    const bool ok = w[1] == "none" ? n == 0 : w[1] == "some" ? n > 0 : int(n) == integer(w[1]);
+    if (!ok) fail("expected " + w[1] + " strokes in the view, found " + std::to_string(n));
   } else if (c == "cancel-light") {
     tools.lightTool.cancel();
   } else if (c == "wait-light") {
@@ -351,7 +390,7 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
     // Scrolls the side panel to a section's header (or its top or bottom), as the wheel would.
     if (w.size() < 2) fail("usage: scroll-panel top|bottom|SECTION");
     ui.scrollTo = rest(w);
-    const char* known[] = {"top", "bottom", "Tools", "Lines", "Lights", "Shading, geometry, export"};
+    const char* known[] = {"top", "bottom", "Tools", "Lines", "Strokes", "Lights", "Shading, geometry, export"};
     if (std::find(std::begin(known), std::end(known), ui.scrollTo) == std::end(known))
       fail("scroll-panel: no section '" + ui.scrollTo + "' (Tools, Lines, Lights, Shading, geometry, export)");
     actions_.push_back([] {});

@@ -71,6 +71,11 @@ void validateDrawing(const Drawing& drawing) {
     for (std::size_t i = 0; i < layer.polylines.size(); ++i) {
       if (!(layer.polylines[i].opacity >= 0 && layer.polylines[i].opacity <= 1))
         throw ParameterError(where + "polyline " + std::to_string(i) + " opacity must be in [0, 1]");
+      if (!layer.polylines[i].color.empty()) try {
+          parseColor(layer.polylines[i].color);
+        } catch (const ParameterError& e) {
+          throw ParameterError(where + "polyline " + std::to_string(i) + ": " + e.what());
+        }
       for (const Vec2& p : layer.polylines[i].points)
         if (!finite(p))
           throw ParameterError(where + "polyline " + std::to_string(i) + " has a non-finite point");

@@ -105,8 +105,8 @@ void strokePath(cairo_t* cr, const std::vector<Vec2>& points, bool close) {
 void drawLayer(cairo_t* cr, const DrawingLayer& layer) {
   const LineStyle& style = layer.style;
   if (style.width <= 0 || style.opacity <= 0) return;
-  const Rgb c = parseColor(style.color);
-  cairo_set_source_rgba(cr, c.r, c.g, c.b, style.opacity);
+  const Rgb layerColor = parseColor(style.color);
+  cairo_set_source_rgba(cr, layerColor.r, layerColor.g, layerColor.b, style.opacity);
   cairo_set_line_width(cr, style.width);
   const DashPattern pattern = dashPattern(style);
   const double dashes[2] = {pattern.on, pattern.off};
@@ -114,6 +114,7 @@ void drawLayer(cairo_t* cr, const DrawingLayer& layer) {
   // two lines of a translucent layer cross, the overlap is darker in both.
   for (const Polyline2D& line : layer.polylines) {
     if (line.points.size() < 2) continue;
+    const Rgb c = line.color.empty() ? layerColor : parseColor(line.color);
     if (line.opacity != 1.0) cairo_set_source_rgba(cr, c.r, c.g, c.b, style.opacity * line.opacity);
     else cairo_set_source_rgba(cr, c.r, c.g, c.b, style.opacity);
     const bool safe = std::all_of(line.points.begin(), line.points.end(), insideBound);

@@ -128,6 +128,7 @@ void appendLayer(std::string& out, const DrawingLayer& layer, std::set<std::stri
     out += line.closed ? "    <polygon " : "    <polyline ";
     // stroke-opacity on an element replaces the group's, so it carries the product.
     if (line.opacity != 1.0) out += "stroke-opacity=\"" + number(style.opacity * line.opacity) + "\" ";
+    if (!line.color.empty()) out += "stroke=\"" + hexColor(line.color) + "\" ";
     out += "points=\"";
     bool first = true;
     for (const Vec2& p : line.points) {

@@ -75,12 +75,18 @@ Drawing composeDrawing(const Frame& frame, const Scene& scene, std::vector<LineT
       s.hiddenLengthPixels = pixelLength(h.polylines);
       stats->push_back(s);
     }
-    visible.push_back(std::move(v));
+    // Stroked types are drawn by their strokes instead.
+    const auto& stroked = scene.strokes.parameters.types;
+    const bool replaced =
+        frame.strokes && (stroked.empty() || std::find(stroked.begin(), stroked.end(), fl.type) != stroked.end());
+    if (!replaced) visible.push_back(std::move(v));
     if (scene.output.hiddenLines) hidden.push_back(std::move(h));
   }
   // Hidden layers first: everything visible is drawn on top of them.
   for (auto& l : hidden) drawing.layers.push_back(std::move(l));
   for (auto& l : visible) drawing.layers.push_back(std::move(l));
+  if (frame.strokes)
+    for (auto& l : strokeLayers(*frame.strokes, scene.strokes)) drawing.layers.push_back(std::move(l));
   if (frame.shading) drawing.underlay = *frame.shading;
   return drawing;
 }

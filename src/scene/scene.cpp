@@ -160,6 +160,9 @@ void validateScene(const Scene& s) {
                            std::to_string(v) + ")");
   }
 
+  validateStrokeParameters(s.strokes.parameters);
+  validateStyle(s.strokes.style, "strokes.style");
+
   requireAtLeast(s.visibility.offset, 0, "visibility.offset");
   requireAtLeast(s.visibility.contourOffset, 0, "visibility.contour_offset");
   if (s.visibility.refinementSteps < 0 || s.visibility.refinementSteps > 60)

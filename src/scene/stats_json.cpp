@@ -28,6 +28,24 @@ std::string statsJson(const RenderResult& r) {
                                {"hidden_length_px", s.hiddenLengthPixels}};
   }
   j["lines"] = lines;
+  if (r.strokes) {
+    const StrokeStats& s = *r.strokes;
+    ojson levels = ojson::array();
+    for (const StrokeLevelStats& l : s.levels)
+      levels.push_back({{"K", l.K}, {"clusters", l.clusters}, {"strokes", l.strokes}});
+    j["strokes"] = {{"samples", s.samples},
+                    {"affinity_entries", s.affinityEntries},
+                    {"components", s.components},
+                    {"strokes", s.strokes},
+                    {"levels", levels},
+                    {"warnings", s.warnings},
+                    {"timings_ms",
+                     {{"sampling", s.samplingMs},
+                      {"affinity", s.affinityMs},
+                      {"eigensolve", s.eigensolveMs},
+                      {"discretization", s.discretizationMs},
+                      {"fit", s.fitMs}}}};
+  }
   ojson timings = ojson::object();
   for (const auto& [stage, ms] : r.timingsMs) timings[stage] = ms;
   j["timings_ms"] = timings;

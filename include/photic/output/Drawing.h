@@ -17,8 +17,12 @@ namespace photic {
 struct Polyline2D {
   std::vector<Vec2> points;
   bool closed = false;
-  // Multiplies the layer's opacity (fading by strength); in [0, 1].
+  // Multiplies the layer's opacity (fading by strength, a stroke's own
+  // opacity); in [0, 1].
   double opacity = 1.0;
+  // "#rrggbb" drawn instead of the layer's colour (strokes coloured one by
+  // one to show a segmentation); empty: the layer's.
+  std::string color;
 };
 
 struct LineStyle {
@@ -30,6 +34,9 @@ struct LineStyle {
   bool operator==(const LineStyle&) const = default;
 };
 
+// A layer of lines or of strokes (the strokes stage's, one layer per
+// segmentation level, e.g. "strokes K=90"): either way polylines in pixels,
+// each with its own opacity and, optionally, colour.
 struct DrawingLayer {
   std::string name;  // shown as the layer name in Inkscape, e.g. "pel" or "pel hidden"
   LineStyle style;

@@ -19,6 +19,7 @@
 #include "photic/output/Drawing.h"
 #include "photic/output/writers.h"
 #include "photic/render/shading.h"
+#include "photic/strokes/strokes.h"
 #include "photic/visibility/visibility.h"
 
 namespace photic {
@@ -143,6 +144,17 @@ struct SceneShading {
   bool operator==(const SceneShading&) const = default;
 };
 
+// Sketchy strokes (docs/strokes.md): the visible lines of the chosen types
+// cut into perceptual strokes and drawn instead of them, one layer per level.
+struct SceneStrokes {
+  StrokeParameters parameters;  // parameters.enabled turns the stage on
+  LineStyle style{"#1a1a1a", 1.2, 1.0, false};
+  bool layerPerType = false;    // one layer per level and source type ("strokes K=90 contours")
+  std::vector<int> hiddenLevels;  // indices into parameters.levels whose strokes are not drawn
+
+  bool operator==(const SceneStrokes&) const = default;
+};
+
 struct Scene {
   SceneMesh mesh;
   SceneGeometry geometry;
@@ -153,6 +165,7 @@ struct Scene {
   SceneOutput output;
   SceneShading shading;
   VisibilityParameters visibility;
+  SceneStrokes strokes;
 
   // Starts from the artist-facing defaults (see defaultScene()).
   Scene();

@@ -12,6 +12,7 @@
 #include "photic/mesh/TriMesh.h"
 #include "photic/output/Drawing.h"
 #include "photic/scene/Scene.h"
+#include "photic/strokes/strokes.h"
 #include "photic/visibility/visibility.h"
 
 namespace photic {
@@ -42,11 +43,27 @@ struct Frame {
   MeshTransform transform;        // working space → model units
   std::vector<FrameLines> lines;  // the enabled types, in sceneLineTypes() order
   std::shared_ptr<const RasterImage> shading;  // the shaded underlay, when the scene asks for one
+  // The strokes stage's result when the scene enables it: the visible lines
+  // of scene.strokes' types cut into strokes (pixels at the output size).
+  std::shared_ptr<const StrokeSet> strokes;
 };
+
+// The strokes stage's input: every visible piece of the frame's types in
+// `types` (empty: all of the frame's), projected with frame.projector, with
+// per point its view depth and density and the source line's strength.
+// Under perspective a piece is cut where it passes behind the eye.
+std::vector<StrokeInputLine> strokeInputs(const Frame& frame, const std::vector<LineType>& types);
+
+// The stroke layers of a frame: one per level ("strokes K=90"; the baseline's
+// "strokes curvature-breaks"), or per level and source type with
+// strokes.layerPerType ("strokes K=90 contours"), coarse levels first.
+std::vector<DrawingLayer> strokeLayers(const StrokeSet& strokes, const SceneStrokes& settings);
 
 // Styles → Drawing: each type's pieces projected with frame.projector, faded
 // by strength where the type asks (strengthOpacity), hidden layers (when
 // scene.output.hiddenLines) below the visible ones, the shading as underlay.
+// With frame.strokes, the visible layers of the stroked types are replaced by
+// the stroke layers, drawn above every line layer.
 // Reads only the styles, fading and output flags of `scene`; the lines are
 // the frame's. Fills one LineTypeStats per frame type when `stats` is given.
 Drawing composeDrawing(const Frame& frame, const Scene& scene, std::vector<LineTypeStats>* stats = nullptr);

@@ -4,7 +4,9 @@
 // operators, the ray-casting BVH) between calls, so an interactive shell can
 // call render() every frame and pay only for the view-dependent stages.
 #pragma once
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,6 +39,8 @@ struct RenderResult {
   // (e.g. "svg", "png").
   std::vector<std::pair<std::string, double>> timingsMs;
   std::vector<std::string> cachedStages;
+  // The strokes stage's counts, timings and warnings, when the scene enables it.
+  std::optional<StrokeStats> strokes;
 
   void addTiming(const std::string& stage, double ms) { timingsMs.emplace_back(stage, ms); }
 };
@@ -76,9 +80,13 @@ class RenderSession {
   // lights if it reads them → LineSet; the LineSet, camera and visibility
   // parameters → visible pieces; shading, camera, main light and size →
   // underlay. Styles are composed into the Drawing every time
-  // (composeDrawing). Throws InputError (mesh) or ParameterError (scene
-  // values that do not fit the mesh).
-  RenderResult render(const Scene& scene);
+  // (composeDrawing). The strokes stage (when enabled) reads the visible
+  // pieces of its types, the view, the size and its parameters but for
+  // opacity and colour by stroke; `progress` reaches it (strokes.h: a
+  // fraction, false to cancel; a cancelled stage draws no strokes and is run
+  // again by the next render). Throws InputError (mesh) or ParameterError
+  // (scene values that do not fit the mesh).
+  RenderResult render(const Scene& scene, const std::function<bool(double)>* progress = nullptr);
 
   // Valid after prepare()/render(). render() and prepare() rebuild the mesh
   // and geometry only when the scene's mesh (path, file time, cleaning) or

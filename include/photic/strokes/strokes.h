@@ -24,9 +24,11 @@ struct StrokeParameters {
   Segmentation segmentation = Segmentation::NormalizedCuts;
   AffinityParameters affinity;
   Discretization discretization = Discretization::Rotation;
-  // K per level, coarse to fine, for a drawing of referenceSamples samples;
-  // a drawing of n samples gets K · n / referenceSamples (at least 1, at most
-  // n / minSamplesPerStroke), so a small model is not cut into slivers.
+  // K per level, coarse to fine, for a drawing of referenceSamples samples or
+  // more; a drawing of n < referenceSamples samples gets K · n /
+  // referenceSamples (always at least 1 and at most n / minSamplesPerStroke),
+  // so a small model is not cut into slivers. Larger drawings keep K: their
+  // clusters are then split into more strokes by the runs along each line.
   std::vector<int> levels{60, 70, 80, 90};
   int referenceSamples = 2000;
   int minSamplesPerStroke = 4;
@@ -61,6 +63,7 @@ struct Stroke {
   double strength = 0;
   double opacity = 1;
   int round = 0;                  // sketchy round (0 = the first drawing of it)
+  bool closed = false;            // a whole closed line: the last point joins the first
 };
 
 struct StrokeLevelStats {
@@ -82,11 +85,30 @@ struct StrokeSet {
   std::vector<int> levelK;  // the K of each level (CurvatureBreaks: one level, K = 0)
 };
 
+// The names the scene file, photic-render and the GUI use: "ncut" /
+// "curvature-breaks", "arc" / "figure8", "rotation" / "kmeans",
+// "segmentation" / "depth" / "length". The parsers throw ParameterError
+// listing the names they accept.
+std::string toString(Segmentation s);
+std::string toString(AffinityMeasure m);
+std::string toString(Discretization d);
+std::string toString(StrokeOrder o);
+Segmentation segmentationFromString(const std::string& s);
+AffinityMeasure affinityMeasureFromString(const std::string& s);
+Discretization discretizationFromString(const std::string& s);
+StrokeOrder strokeOrderFromString(const std::string& s);
+
 // The K of each level for n samples (the rule in StrokeParameters::levels).
 std::vector<int> scaledLevels(const StrokeParameters& params, std::size_t samples);
 
 // Checks every parameter; throws ParameterError naming the field.
 void validateStrokeParameters(const StrokeParameters& params);
+
+// The largest K a level may ask for.
+inline constexpr int kMaxStrokeLevel = 1000;
+
+// The warning a cancelled run ends its StrokeStats::warnings with.
+inline constexpr const char* kStrokesCancelled = "strokes: cancelled";
 
 // The stage. `widthPixels` is the output width the lines are projected at
 // (the spacings above scale by it / 1024). `progress`, when given, is called

@@ -1,0 +1,112 @@
+// The strokes stage's place in a frame (frame.h): what it reads from the kept
+// frame, and the layers its strokes become.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "photic/scene/frame.h"
+
+namespace photic {
+
+namespace {
+
+bool wanted(LineType type, const std::vector<LineType>& types) {
+  return types.empty() || std::find(types.begin(), types.end(), type) != types.end();
+}
+
+// A hue per stroke, golden-ratio apart so neighbours differ (colour by stroke).
+std::string strokeColor(std::size_t i) {
+  const double h = std::fmod(0.13 + 0.618033988749895 * double(i), 1.0) * 6;
+  const double s = 0.75, v = 0.85, c = v * s, x = c * (1 - std::fabs(std::fmod(h, 2.0) - 1)), m = v - c;
+  double r = 0, g = 0, b = 0;
+  switch (int(h)) {
+    case 0: r = c, g = x; break;
+    case 1: r = x, g = c; break;
+    case 2: g = c, b = x; break;
+    case 3: g = x, b = c; break;
+    case 4: r = x, b = c; break;
+    default: r = c, b = x; break;
+  }
+  char text[8];
+  std::snprintf(text, sizeof text, "#%02x%02x%02x", int(std::lround((r + m) * 255)), int(std::lround((g + m) * 255)),
+                int(std::lround((b + m) * 255)));
+  return text;
+}
+
+}  // namespace
+
+std::vector<StrokeInputLine> strokeInputs(const Frame& frame, const std::vector<LineType>& types) {
+  std::vector<StrokeInputLine> out;
+  const Camera& camera = frame.projector.camera();
+  const bool perspective = camera.projection == Camera::Projection::Perspective;
+  for (const FrameLines& fl : frame.lines) {
+    if (!wanted(fl.type, types) || !fl.split) continue;
+    const VisibleLines& split = *fl.split;
+    for (std::size_t i = 0; i < split.visible.size(); ++i) {
+      const Polyline& piece = split.visible[i];
+      const PieceOrigin origin = pieceOrigin(piece, split.visibleSource[i], camera);
+      StrokeInputLine line;
+      auto flush = [&] {
+        if (line.points.size() >= 2) out.push_back(line);
+        line.points.clear(), line.depth.clear(), line.gradientMagnitude.clear();
+      };
+      line.type = fl.type;
+      line.strength = piece.strength;
+      line.source = int(split.visibleSource[i].source);
+      bool cut = false;
+      for (std::size_t k = 0; k < piece.vertices.size(); ++k) {
+        const Vec3 p = piece.vertices[k].position;
+        if (perspective && !(frame.projector.depth(p) > 1e-9)) {
+          flush();
+          cut = true;
+          continue;
+        }
+        line.points.push_back(frame.projector.toPixel(p));
+        line.depth.push_back(origin.depth[k]);
+        line.gradientMagnitude.push_back(piece.vertices[k].gradientMagnitude);
+      }
+      line.closed = piece.closed && !cut;
+      flush();
+    }
+  }
+  return out;
+}
+
+std::vector<DrawingLayer> strokeLayers(const StrokeSet& strokes, const SceneStrokes& settings) {
+  std::vector<DrawingLayer> layers;
+  auto levelName = [&](std::size_t l) {
+    const int K = strokes.levelK[l];
+    if (K > 0) return "strokes K=" + std::to_string(K);
+    return "strokes " + toString(Segmentation::CurvatureBreaks);
+  };
+  // Layer of (level, type): found or made in stroke order, so the layers come
+  // out coarse to fine and, within a level, in the order types first appear.
+  auto layerOf = [&](const Stroke& s) -> DrawingLayer& {
+    std::string name = levelName(std::size_t(s.level));
+    if (settings.layerPerType) name += ' ' + toString(s.type);
+    for (DrawingLayer& l : layers)
+      if (l.name == name) return l;
+    return layers.emplace_back(DrawingLayer{name, settings.style, {}});
+  };
+  std::vector<std::size_t> order(strokes.strokes.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return strokes.strokes[a].level < strokes.strokes[b].level; });
+  std::size_t drawn = 0;
+  for (std::size_t i : order) {
+    const Stroke& s = strokes.strokes[i];
+    const auto& hidden = settings.hiddenLevels;
+    if (std::find(hidden.begin(), hidden.end(), s.level) != hidden.end()) continue;
+    Polyline2D p;
+    p.points = s.points;
+    p.closed = s.closed;
+    p.opacity = settings.parameters.opacity;  // style-only: an opacity edit only recomposes
+    // Every sketchy round of a stroke in the stroke's one colour.
+    if (settings.parameters.colorByStroke) p.color = strokeColor(s.round == 0 ? drawn++ : drawn - 1);
+    else if (s.round == 0) ++drawn;
+    layerOf(s).polylines.push_back(std::move(p));
+  }
+  return layers;
+}
+
+}  // namespace photic

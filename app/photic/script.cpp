@@ -85,7 +85,9 @@ void ScriptRunner::step(Ui& ui, AppState& state) {
   if (waitingStrokes_) {
     // Until the worker is idle and the view shows what it made (or it was cancelled).
     const bool idle = !state.tools.strokes.running();
-    if (idle && (state.view.render.composedWithStrokes || state.view.strokes.cancelled)) waitingStrokes_ = false;
+    const bool wanted = state.document.open && state.document.scene().strokes.parameters.enabled;
+    if (idle && (!wanted || state.view.render.composedWithStrokes || state.view.strokes.cancelled))
+      waitingStrokes_ = false;
     else if (++waitedFrames_ > 6000) fail("wait-strokes: no strokes after 6000 frames");
     return;
   }
@@ -292,7 +294,8 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
   } else if (c == "strokes") {
     // strokes on|off, or strokes NAME VALUE for segmentation, affinity, levels,
     // colour (on|off), sigma, spacing: the panel's edits.
-    need(1, "strokes on|off | strokes segmentation|affinity|levels|colour|sigma|spacing VALUE");
+    if (w.size() != 2 && w.size() != 3)
+      fail("usage: strokes on|off | strokes segmentation|affinity|levels|colour|sigma|spacing VALUE");
     SceneStrokes next = document.scene().strokes;
     StrokeParameters& p = next.parameters;
     if (w.size() == 2) p.enabled = onOff(w[1]);

@@ -468,3 +468,58 @@ TEST_F(Gui, OffViewLightIsAnEdgeIndicatorThatDrags) {
 }
 
 }  // namespace
+
+// Strokes come from the worker a moment after the clean lines: the view then
+// shows them, matches photic-render's export of its size, restyles without a
+// new run, undoes (and redoes from the kept strokes), and a cancelled run
+// leaves the clean lines.
+TEST_F(Gui, StrokesPanelRunsOnTheWorkerAndMatchesTheExport) {
+  REQUIRE_XVFB();
+  const std::string script = "shading lambert\n"
+                             "view 30 15\n"
+                             "strokes on\n"
+                             "wait-strokes\n"
+                             "expect-strokes some\n"
+                             "save " + path("strokes.json") + "\n"
+                             "screenshot " + path("shot.png") + "\n"
+                             "strokes colour on\n"
+                             "wait-strokes\n"
+                             "expect-strokes some\n"
+                             "undo\n"
+                             "undo\n"
+                             "wait-strokes\n"
+                             "expect-strokes none\n"
+                             // Back on: the kept strokes are shown again at once.
+                             "strokes on\n"
+                             "wait-strokes\n"
+                             "expect-strokes some\n"
+                             // A new sigma needs a new run; cancelled, the clean lines stay.
+                             "strokes sigma 12\n"
+                             "cancel-strokes\n"
+                             "wait-strokes\n"
+                             "expect-strokes none\n";
+  const Outcome o = gui(script, "--stats " + quote(path("stats.json")), "assets/meshes/bunny.obj");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto view = nlohmann::json::parse(readFile(path("stats.json")))["view"];
+  const int x = view["x"], y = view["y"], w = view["width"], h = view["height"];
+  const Outcome cli = shell(quote(renderBinary()) + " " + quote(path("strokes.json")) + " --size " + std::to_string(w) +
+                            "x" + std::to_string(h) + " -o " + quote(path("export.png")) + " -o " +
+                            quote(path("export.svg")));
+  ASSERT_EQ(cli.code, 0) << cli.err;
+  EXPECT_NE(readFile(path("export.svg")).find("strokes K="), std::string::npos);
+  const photic::RasterImage shot = photic::readPng(path("shot.png"));
+  const photic::RasterImage exported = photic::readPng(path("export.png"));
+  int differing = 0, covered = 0;
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const std::uint8_t* a = &shot.rgba[(std::size_t(y + j) * shot.width + x + i) * 4];
+      const std::uint8_t* b = &exported.rgba[(std::size_t(j) * w + i) * 4];
+      int d = 0;
+      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a[k]) - int(b[k])));
+      if (d > 24) ++differing;
+      if (b[0] < 200) ++covered;
+    }
+  std::printf("view %dx%d: %d inked pixels in the export, %d differ from the view\n", w, h, covered, differing);
+  EXPECT_GT(covered, w * h / 100);
+  EXPECT_LT(differing, w * h / 50) << differing << " of " << w * h << " pixels differ";
+}

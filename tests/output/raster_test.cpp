@@ -308,3 +308,18 @@ TEST(Raster, PolylineOpacityMultipliesTheLayerOpacity) {
   d.layers[0].polylines[1].opacity = 1.5;
   EXPECT_THROW(rasterize(d, Background::White), ParameterError);
 }
+
+TEST(Raster, APolylineOwnColourReplacesTheLayersInBothWriters) {
+  Drawing d = oneLine(64, {{8, 20}, {56, 20}}, width(6));
+  Polyline2D red{{{8, 44}, {56, 44}}, false, 1.0, "#ff0000"};
+  d.layers[0].polylines.push_back(red);
+  const RasterImage img = rasterize(d, Background::White);
+  EXPECT_LT(at(img, 32, 20).r, 10);  // the layer's black
+  EXPECT_GT(at(img, 32, 44).r, 245);
+  EXPECT_LT(at(img, 32, 44).g, 10);
+  const std::string svg = svgDocument(d);
+  EXPECT_EQ(svg.find("stroke=\"#ff0000\""), svg.rfind("stroke=\"#ff0000\""));  // on the one element
+  EXPECT_NE(svg.find("<polyline stroke=\"#ff0000\" points"), std::string::npos) << svg;
+  d.layers[0].polylines[1].color = "red";
+  EXPECT_THROW(rasterize(d, Background::White), ParameterError);
+}

@@ -160,6 +160,37 @@ TEST(StageCache, EachStageRerunsWhenWhatItReadsChanges) {
   EXPECT_EQ(svgDocument(r.drawing), svgDocument(fresh.render(scene).drawing));
 }
 
+TEST(StageCache, StrokesAreKeptThroughARestyleAndRerunWhenTheirParametersChange) {
+  RenderSession session;
+  Scene scene = spotScene();
+  scene.output.width = scene.output.height = 384;
+  scene.strokes.parameters.enabled = true;
+  scene.strokes.parameters.levels = {30, 60};
+  const RenderResult first = session.render(scene);
+  ASSERT_TRUE(first.strokes);
+  EXPECT_FALSE(isCached(first, "strokes"));
+  ASSERT_TRUE(first.frame->strokes);
+  EXPECT_FALSE(first.frame->strokes->strokes.empty());
+  // Opacity, colour by stroke and the shown levels only restyle.
+  scene.strokes.parameters.opacity = 0.4;
+  scene.strokes.parameters.colorByStroke = true;
+  scene.strokes.hiddenLevels = {0};
+  const RenderResult second = session.render(scene);
+  EXPECT_TRUE(isCached(second, "strokes"));
+  EXPECT_EQ(second.frame->strokes, first.frame->strokes);  // the same set, not recomputed
+  RenderSession fresh;
+  EXPECT_EQ(svgDocument(second.drawing), svgDocument(fresh.render(scene).drawing));
+  const std::string svg = svgDocument(second.drawing);
+  EXPECT_EQ(svg.find("strokes K=30"), std::string::npos);  // hidden level
+  EXPECT_NE(svg.find("strokes K=60"), std::string::npos);
+  // A new seed, or a new view, runs the stage again.
+  scene.strokes.parameters.seed = 5;
+  EXPECT_FALSE(isCached(session.render(scene), "strokes"));
+  scene.camera.view = OrbitView{80, 10, 0};
+  EXPECT_FALSE(isCached(session.render(scene), "strokes"));
+  EXPECT_TRUE(isCached(session.render(scene), "strokes"));
+}
+
 TEST(StageCache, ShadingIsKeptUntilItsInputsChange) {
   RenderSession session;
   Scene scene = spotScene();

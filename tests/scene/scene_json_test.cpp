@@ -116,6 +116,33 @@ Scene everyField() {
   s.visibility.offset = 0.25;
   s.visibility.contourOffset = 1.75;
   s.visibility.refinementSteps = 7;
+  // Every strokes field off its default.
+  StrokeParameters& k = s.strokes.parameters;
+  k.enabled = true;
+  k.segmentation = Segmentation::CurvatureBreaks;
+  k.affinity = {AffinityMeasure::Figure8, 6.5, 1.5, 20};
+  k.discretization = Discretization::KMeans;
+  k.levels = {10, 40};
+  k.referenceSamples = 1500;
+  k.minSamplesPerStroke = 5;
+  k.spacing = 2.5;
+  k.tangentRadius = 5;
+  k.lambda = 2;
+  k.overshoot = 9;
+  k.curvatureContinuation = false;
+  k.perturbation = 0.8;
+  k.seed = 123456789012ull;
+  k.minLength = 3;
+  k.order = StrokeOrder::Depth;
+  k.sketchyRounds = 3;
+  k.opacity = 0.5;
+  k.colorByStroke = true;
+  k.types = {LineType::Contour, LineType::Pel};
+  k.breakWindow = 6;
+  k.breakAngleDegrees = 45;
+  s.strokes.style = {"#203040", 2.0, 0.9, false};
+  s.strokes.layerPerType = true;
+  s.strokes.hiddenLevels = {1};
   return s;
 }
 
@@ -196,6 +223,7 @@ void expectSameScene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.visibility.offset, b.visibility.offset);
   EXPECT_EQ(a.visibility.contourOffset, b.visibility.contourOffset);
   EXPECT_EQ(a.visibility.refinementSteps, b.visibility.refinementSteps);
+  EXPECT_TRUE(a.strokes == b.strokes);
 }
 
 const char* kMinimal = R"({"photic_scene": 1, "mesh": {"path": "m.obj"}})";
@@ -302,6 +330,18 @@ TEST(SceneJson, UnknownKeysAreRejectedByName) {
                  "typo.json");
       },
       {"lights.auxiliary[0].pos"});
+}
+
+TEST(SceneJson, StrokesValuesNameTheField) {
+  expectInputError([] { fromJson(withField("strokes", R"("segmentation": "watershed")"), "bad.json"); },
+                   {"bad.json", "strokes.segmentation", "watershed"});
+  expectInputError([] { fromJson(withField("strokes", R"("levels": [60, "x"])"), "bad.json"); }, {"strokes.levels[1]"});
+  expectInputError([] { fromJson(withField("strokes", R"("levels": [])"), "bad.json"); }, {"bad.json", "level"});
+  expectInputError([] { fromJson(withField("strokes", R"("sigma": -2)"), "bad.json"); }, {"bad.json", "sigma"});
+  expectInputError([] { fromJson(withField("strokes", R"("seed": -1)"), "bad.json"); }, {"strokes.seed"});
+  expectInputError([] { fromJson(withField("strokes", R"("types": ["pel", "lines"])"), "bad.json"); },
+                   {"strokes.types[1]"});
+  expectInputError([] { fromJson(withField("strokes", R"("sigmaa": 3)"), "bad.json"); }, {"strokes.sigmaa"});
 }
 
 TEST(SceneJson, WrongTypesAndValuesNameTheField) {

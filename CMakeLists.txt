@@ -36,6 +36,9 @@ endif()
 find_package(OpenMesh REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# Eigen and Spectra (header-only) for the strokes stage's sparse eigensolve (SPEC 4.3).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(spectra CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
@@ -62,7 +65,7 @@ target_compile_options(photic_core PRIVATE -Wall -Wextra)
 target_compile_definitions(photic_core PRIVATE _USE_MATH_DEFINES)
 target_link_libraries(photic_core
   PUBLIC TBB::tbb
-  PRIVATE OpenMeshCore OpenMeshTools nlohmann_json::nlohmann_json embree
+  PRIVATE OpenMeshCore OpenMeshTools nlohmann_json::nlohmann_json embree Eigen3::Eigen Spectra::Spectra
           OpenImageIO::OpenImageIO PkgConfig::CAIRO)
 
 if(PHOTIC_FUZZ)

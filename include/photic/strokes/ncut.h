@@ -23,24 +23,31 @@ struct SpectralEmbedding {
   int iterations = 0;        // Lanczos restarts, summed over the components' problems
 };
 
-// The leading K eigenvectors with Spectra's sparse Lanczos solver. W's
-// connected components are separate problems (a component of m samples has
-// eigenvalue 1 with its own indicator as eigenvector, and at most m
+// The leading K eigenvectors with Spectra's sparse Lanczos solver
+// (shift-invert about σ just above 1; a dense solver for small components).
+// W's connected components are separate problems (a component of m samples
+// has eigenvalue 1 with D^{1/2}·1 as eigenvector, and at most m
 // eigenvectors): the K leading eigenpairs over all components are taken
 // together, each eigenvector zero outside its component, which is the
 // eigendecomposition of N itself with the degenerate eigenvalue 1 resolved
-// per component. Isolated samples (no entry in W) form a component of one.
-// K is clamped to n. Deterministic.
+// per component; equal eigenvalues (every component's exact 1) rank in order
+// of the components' first samples. A sample whose component has no
+// eigenvector among the K gets a zero row. Isolated samples (no entry in W)
+// form a component of one. K is clamped to n (k < K only where Lanczos fails
+// to converge). Deterministic. Throws ParameterError on K < 1.
 SpectralEmbedding spectralEmbedding(const SparseAffinity& W, int K);
 
 // A discrete partition of the embedding into K clusters, labels 0 .. K'-1
 // (K' ≤ K: the clusters that got samples, relabelled in order of first
-// sample). Rotation: Yu & Shi's iteration — X = rows of the embedding's
-// first K columns, find the discrete X̃ and rotation R minimising
-// ||X̃ − X R||, alternating non-maximum suppression and an SVD, from an R
-// started at K rows of X chosen as nearly orthogonal as possible (the first
-// from `seed`). KMeans: Lloyd's iteration on those rows, k-means++ seeded
-// from `seed`. Same input and seed → same labels, whatever the thread count.
+// sample). X = rows of the embedding's first K columns (K clamped to
+// embedding.k), each scaled to unit length again. Rotation: Yu & Shi's
+// iteration — find the discrete X̃ and rotation R minimising ||X̃ − X R||,
+// alternating non-maximum suppression and an SVD until the labels or the
+// objective stop changing (at most 100 rounds), from an R started at K rows
+// of X chosen as nearly orthogonal as possible (the first from `seed`).
+// KMeans: Lloyd's iteration on those rows (at most 100 rounds), k-means++
+// seeded from `seed`. Same input and seed → same labels, whatever the thread
+// count. Throws ParameterError on K < 1.
 std::vector<int> discretize(const SpectralEmbedding& embedding, int K, Discretization method, std::uint64_t seed);
 
 }  // namespace photic

@@ -36,9 +36,6 @@ endif()
 find_package(OpenMesh REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-# Eigen and Spectra (header-only) for the strokes stage's sparse eigensolve (SPEC 4.3).
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(spectra CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(embree 3 REQUIRED)
 # Eigen and Spectra (header-only): the strokes stage's sparse eigensolve (SPEC 4.3) and tests.

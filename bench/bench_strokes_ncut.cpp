@@ -3,10 +3,11 @@
 // samples. Counters: eigen_ms and discretize_ms (mean per run), components,
 // Lanczos restarts, entries of W.
 //
-// FOR NOW the affinity comes from synthetic samples along random smooth
-// curves and a local arc-affinity (σ = 8 px, radius 24 px, SPEC 4.2) on a
-// simple grid, because photic::affinityMatrix is being written at the same
-// time; the lead will switch this to real drawings and photic::affinityMatrix.
+// The samples are those of a real drawing: bunny's default drawing (pel,
+// contours, boundaries) with its lines scaled so that the strokes stage's
+// 2 px spacing gives n samples (the drawing at about 190, 470 and 1,880
+// pixels wide), and W is photic::affinityMatrix with the arc measure, σ =
+// 8 px, pairs within 24 px (3σ), as scikit-learn's anchor figures were taken.
 //
 // PHOTIC_WRITE_AFFINITY=<dir> also writes each W to <dir>/W_<n>.txt (first
 // line n, then "i j w" per entry, both directions) for
@@ -24,86 +25,23 @@
 
 #include "photic/strokes/affinity.h"
 #include "photic/strokes/ncut.h"
+#include "strokes_inputs.h"
 
 using namespace photic;
 
 namespace {
 
-struct Sample {
-  double x, y, tx, ty;  // position (px), unit undirected tangent
-};
-
-// Curves of 50 – 400 samples 2 px apart whose curvature wanders smoothly,
-// started at random in a square sized so that the ink density does not
-// depend on n (about one sample per 100 px²).
-std::vector<Sample> curveSamples(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const double side = 10 * std::sqrt(double(n)), spacing = 2;
-  std::vector<Sample> out;
-  out.reserve(n);
-  while (int(out.size()) < n) {
-    double x = side * unit(rng), y = side * unit(rng), heading = 2 * M_PI * unit(rng), curvature = 0;
-    const int length = std::min(n - int(out.size()), 50 + int(350 * unit(rng)));
-    for (int s = 0; s < length; ++s) {
-      out.push_back({x, y, std::cos(heading), std::sin(heading)});
-      curvature = std::clamp(curvature + 0.004 * (unit(rng) - 0.5), -0.02, 0.02);  // radius ≥ 50 px
-      heading += curvature * spacing;
-      x += spacing * std::cos(heading);
-      y += spacing * std::sin(heading);
-    }
-  }
-  return out;
-}
-
-// SPEC 4.2's circular-arc measure from i towards j.
-double arcWeight(const Sample& a, const Sample& b, double sigma) {
-  const double cx = b.x - a.x, cy = b.y - a.y, c = std::hypot(cx, cy);
-  const double cosTheta = std::min(1.0, std::abs(a.tx * cx + a.ty * cy) / c);
-  const double theta = std::acos(cosTheta);
-  const double l = theta < 1e-9 ? c : c * theta / std::sin(theta);
-  const double o = a.tx * b.tx + a.ty * b.ty;
-  return o * o * std::exp(-l * l / (sigma * sigma));
-}
-
-// W over the samples: pairs within `radius` by a grid of cells of that size,
-// made symmetric by the geometric mean of the two directions.
-SparseAffinity arcAffinity(const std::vector<Sample>& s, double sigma, double radius) {
-  double minX = 1e300, minY = 1e300, maxX = -1e300, maxY = -1e300;
-  for (const Sample& p : s) {
-    minX = std::min(minX, p.x), minY = std::min(minY, p.y);
-    maxX = std::max(maxX, p.x), maxY = std::max(maxY, p.y);
-  }
-  const int nx = int((maxX - minX) / radius) + 1, ny = int((maxY - minY) / radius) + 1;
-  auto cellOf = [&](const Sample& p) {
-    return std::pair{int((p.x - minX) / radius), int((p.y - minY) / radius)};
-  };
-  std::vector<std::vector<int>> cells(std::size_t(nx) * ny);
-  for (int i = 0; i < int(s.size()); ++i) {
-    const auto [cx, cy] = cellOf(s[i]);
-    cells[std::size_t(cy) * nx + cx].push_back(i);
-  }
-  SparseAffinity W;
-  W.n = int(s.size());
-  std::vector<std::pair<int, double>> row;
-  for (int i = 0; i < W.n; ++i) {
-    row.clear();
-    const auto [cx, cy] = cellOf(s[i]);
-    for (int y = std::max(0, cy - 1); y <= std::min(ny - 1, cy + 1); ++y)
-      for (int x = std::max(0, cx - 1); x <= std::min(nx - 1, cx + 1); ++x)
-        for (const int j : cells[std::size_t(y) * nx + x]) {
-          if (j == i || std::hypot(s[j].x - s[i].x, s[j].y - s[i].y) > radius) continue;
-          const double w = std::sqrt(arcWeight(s[i], s[j], sigma) * arcWeight(s[j], s[i], sigma));
-          if (w >= 1e-12) row.emplace_back(j, w);
-        }
-    std::sort(row.begin(), row.end());
-    for (const auto& [j, w] : row) {
-      W.column.push_back(j);
-      W.weight.push_back(w);
-    }
-    W.rowStart.push_back(int(W.column.size()));
-  }
-  return W;
+// The drawing's samples at about n, and their affinity.
+SparseAffinity drawingAffinity(int n) {
+  std::vector<StrokeInputLine> lines = bench::defaultDrawingLines("bunny", 1024);
+  double length = 0;
+  for (const StrokeInputLine& l : lines)
+    for (std::size_t k = 1; k < l.points.size(); ++k) length += norm(l.points[k] - l.points[k - 1]);
+  const double scale = 2.0 * n / length;
+  for (StrokeInputLine& l : lines)
+    for (Vec2& p : l.points) p = p * scale;
+  AffinityParameters a;  // arc, σ = 8, radius 24
+  return affinityMatrix(resampleLines(lines, 2.0, 4.0), a);
 }
 
 void writeAffinity(const SparseAffinity& W, const std::string& path) {
@@ -117,7 +55,7 @@ void writeAffinity(const SparseAffinity& W, const std::string& path) {
 
 void BM_strokes_ncut(benchmark::State& state, int n) {
   const int K = 90;
-  const SparseAffinity W = arcAffinity(curveSamples(n, 1), 8, 24);
+  const SparseAffinity W = drawingAffinity(n);
   if (const char* dir = std::getenv("PHOTIC_WRITE_AFFINITY"))
     writeAffinity(W, std::string(dir) + "/W_" + std::to_string(n) + ".txt");
   using Clock = std::chrono::steady_clock;
@@ -139,6 +77,7 @@ void BM_strokes_ncut(benchmark::State& state, int n) {
   state.counters["components"] = e.components;
   state.counters["restarts"] = e.iterations;
   state.counters["entries"] = double(W.nonZeros());
+  state.counters["samples"] = double(W.n);
 }
 
 const int registered = [] {

@@ -6,39 +6,22 @@
 // stage's own parts (ms, means over the iterations).
 #include <benchmark/benchmark.h>
 
-#include <filesystem>
-#include <memory>
 #include <string>
 
-#include "photic/scene/pipeline.h"
+#include "strokes_inputs.h"
 
 using namespace photic;
 
 namespace {
 
-std::string meshPath(const std::string& name) {
-  for (const char* dir : {"assets/meshes", "../assets/meshes", "../../assets/meshes"})
-    if (std::filesystem::exists(std::string(dir) + "/" + name + ".obj")) return std::string(dir) + "/" + name + ".obj";
-  throw std::runtime_error("cannot find " + name + ".obj (run photic-bench from the repository root)");
-}
-
-// The default drawing's frame (pel, contours, boundaries, default view).
-std::shared_ptr<const Frame> defaultFrame(const std::string& name) {
-  Scene scene;
-  scene.mesh.path = meshPath(name);
-  RenderSession session;
-  return session.render(scene).frame;
-}
-
 void BM_strokes_stage(benchmark::State& state, std::string name) {
-  const auto frame = defaultFrame(name);
-  const std::vector<StrokeInputLine> inputs = strokeInputs(*frame, {});
+  const std::vector<StrokeInputLine> inputs = bench::defaultDrawingLines(name, 1024);
   StrokeParameters params;
   params.enabled = true;
   StrokeStats stats, sum;
   std::size_t strokes = 0;
   for (auto _ : state) {
-    const StrokeSet set = sketchStrokes(inputs, params, frame->projector.width(), &stats);
+    const StrokeSet set = sketchStrokes(inputs, params, 1024, &stats);
     strokes = set.strokes.size();
     benchmark::DoNotOptimize(set.strokes.data());
     sum.samplingMs += stats.samplingMs;

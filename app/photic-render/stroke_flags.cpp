@@ -26,7 +26,7 @@ const std::vector<StrokeFlagInfo>& strokeFlagTable() {
       {"--sketchy-rounds", &F::sketchyRounds, "draw each stroke this many times, jittered (1..16, default 1)"},
       {"--stroke-types", &F::types, "line types cut into strokes, comma-separated (default: all drawn)"},
       {"--stroke-opacity", &F::opacity, "opacity of each stroke, 0..1 (default 0.7)"},
-      {"--curvature-continuation", &F::continuation, "on or off: overshoot keeps the end's curvature (default on)"},
+      {"--curvature-continuation", &F::continuation, "on or off: overshoot keeps the end's bend, decaying (default off: straight on)"},
   };
   return table;
 }

@@ -15,7 +15,10 @@ namespace {
 
 std::string levelsText(const std::vector<int>& levels) {
   std::string s;
-  for (int K : levels) s += (s.empty() ? "" : ",") + std::to_string(K);
+  for (int K : levels) {
+    if (!s.empty()) s += ',';
+    s += std::to_string(K);
+  }
   return s;
 }
 
@@ -113,7 +116,8 @@ void drawStrokesSection(Ui& ui, AppState& state) {
     for (std::size_t l = 0; l < K.size(); ++l) {
       auto& hidden = next.hiddenLevels;
       bool shownLevel = std::find(hidden.begin(), hidden.end(), int(l)) == hidden.end();
-      const std::string label = K[l] > 0 ? "K=" + std::to_string(K[l]) : std::string("breaks");
+      std::string label = "breaks";
+      if (K[l] > 0) label = std::string("K=").append(std::to_string(K[l]));
       if (l > 0) ImGui::SameLine();
       if (ImGui::Checkbox(label.c_str(), &shownLevel)) {
         if (shownLevel) hidden.erase(std::remove(hidden.begin(), hidden.end(), int(l)), hidden.end());

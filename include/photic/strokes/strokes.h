@@ -36,7 +36,7 @@ struct StrokeParameters {
   double tangentRadius = 4;    // pixels (same scaling)
   double lambda = 4;           // smoothing of the fit (SPEC 4.4)
   double overshoot = 6;        // pixels: the most a stroke runs past each end (random per stroke in [0, this])
-  bool curvatureContinuation = true;
+  bool curvatureContinuation = false;  // off: the overshoot runs on straight from the fit (docs/strokes.md)
   double perturbation = 0.4;   // pixels: random offset of the fitted curve, smooth along it
   std::uint64_t seed = 1;
   double minLength = 6;        // pixels: shorter strokes are dropped (Freestyle's length filter)

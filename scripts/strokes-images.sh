@@ -28,7 +28,7 @@ row() {  # NAME MESH VIEW
   echo "wrote $out/strokes-$name.png"
 }
 row bunny bunny 0,0
-row nefertiti nefertiti 0,0
+row nefertiti nefertiti 0,-90
 row rocker-arm rocker-arm 30,20
 row cow cow 30,15
 row cow-side cow 90,10

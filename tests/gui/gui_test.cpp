@@ -415,7 +415,7 @@ TEST_F(Gui, LayoutFitsWithEveryLineType) {
   std::string script;
   for (photic::LineType t : photic::sceneLineTypes()) script += "lines " + photic::toString(t) + " on\n";
   script += "tool light\nclick 50% 45%\nselect-light 1\nexpect-layout\n";
-  for (const char* section : {"Lights", "Shading, geometry, export", "bottom", "top"})
+  for (const char* section : {"Strokes", "Lights", "Shading, geometry, export", "bottom", "top"})
     script += std::string("scroll-panel ") + section + "\nexpect-layout\n";
   script += "save " + path("scene.json") + "\n";
   const Outcome o = gui(script, "--size 1280x800 --stats " + quote(path("stats.json")));
@@ -426,7 +426,7 @@ TEST_F(Gui, LayoutFitsWithEveryLineType) {
   const auto& panel = layout["panel"];
   EXPECT_LE(double(panel["top"]) + double(panel["height"]), double(layout["status"]["top"]) + 0.5);
   EXPECT_GT(double(panel["scroll_max"]), 0) << "every type on: the panel must scroll";
-  ASSERT_EQ(panel["sections"].size(), 4u);
+  ASSERT_EQ(panel["sections"].size(), 5u);
   for (const auto& s : panel["sections"])
     EXPECT_LE(double(s["top"]) + double(s["height"]), double(panel["scroll_max"]) + double(panel["height"])) << s["name"];
   EXPECT_LE(double(layout["status"]["content_width"]), double(layout["status"]["width"]));

@@ -12,7 +12,7 @@ namespace {
 class StrokesCli : public Cli {};
 
 TEST_F(StrokesCli, StrokesGiveOneLayerPerLevelAndStats) {
-  const Outcome r = run(quote(asset("bunny.obj")) + " --strokes --size 512x512 -o s.svg -o s.png --stats st.json");
+  const Outcome r = run(quote(asset("bunny.obj")) + " --strokes --spacing 4 --size 512x512 -o s.svg -o s.png --stats st.json");
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string svg = (dir_ / "s.svg").string();
   EXPECT_EQ(std::system(("xmllint --noout " + quote(svg)).c_str()), 0);
@@ -62,7 +62,7 @@ TEST_F(StrokesCli, StrokeFlagsAreCheckedAndNamed) {
 TEST_F(StrokesCli, TooManyStrokesAreClampedWithAWarning) {
   // The octahedron's outline is a few hundred samples: K = 1000 cannot be met.
   write("octa.obj", kOctahedron);
-  const Outcome r = run("octa.obj --view 20,30 --strokes --levels 1000 --size 256x256 -o a.svg --stats st.json");
+  const Outcome r = run("octa.obj --view 20,30 --strokes --levels 1000 --spacing 8 --size 256x256 -o a.svg --stats st.json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(readFile(dir_ / "st.json"));
   const auto& warnings = j["strokes"]["warnings"];
@@ -83,7 +83,7 @@ TEST_F(StrokesCli, AnEmptyDrawingWithStrokesStillWritesItsFiles) {
 }
 
 TEST_F(StrokesCli, StrokesAreTheSameFromASavedScene) {
-  const std::string in = quote(asset("cow.obj")) + " --strokes --sketchy-rounds 2 --seed 7 --size 256x256 ";
+  const std::string in = quote(asset("cow.obj")) + " --strokes --sketchy-rounds 2 --seed 7 --spacing 4 --size 256x256 ";
   ASSERT_EQ(run(in + "-o a.svg --save-scene s.json").code, 0);
   ASSERT_EQ(run("s.json -o b.svg").code, 0);
   const std::string a = readFile(dir_ / "a.svg");

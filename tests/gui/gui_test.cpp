@@ -475,8 +475,10 @@ TEST_F(Gui, OffViewLightIsAnEdgeIndicatorThatDrags) {
 // leaves the clean lines.
 TEST_F(Gui, StrokesPanelRunsOnTheWorkerAndMatchesTheExport) {
   REQUIRE_XVFB();
+  // Samples 4 px apart: half the default's, so the sanitizer build runs it quickly.
   const std::string script = "shading lambert\n"
                              "view 30 15\n"
+                             "strokes spacing 4\n"
                              "strokes on\n"
                              "wait-strokes\n"
                              "expect-strokes some\n"

@@ -2,11 +2,49 @@
 // statistics, bad values and empty drawings.
 #include <nlohmann/json.hpp>
 
-#include <regex>
 
 #include "cli_fixture.h"
 
 namespace {
+
+// The drawing an SVG of photic-render's holds, read back: every layer's
+// stroke, width and opacity, every element's points, closing, and the
+// opacity and colour it overrides. Enough to rasterise it again.
+photic::Drawing drawingOfSvg(const std::string& svg) {
+  // An attribute of the tag that starts at `at` ("" when it has none).
+  auto attr = [&](std::size_t at, const std::string& name) -> std::string {
+    const std::size_t end = svg.find('>', at), key = svg.find(" " + name + "=\"", at);
+    if (key == std::string::npos || key > end) return "";
+    const std::size_t from = key + name.size() + 3;
+    return svg.substr(from, svg.find('"', from) - from);
+  };
+  photic::Drawing d;
+  d.width = std::stoi(attr(svg.find("<svg"), "width"));
+  d.height = std::stoi(attr(svg.find("<svg"), "height"));
+  for (std::size_t g = svg.find("<g inkscape:groupmode=\"layer\""); g != std::string::npos;
+       g = svg.find("<g inkscape:groupmode=\"layer\"", g + 1)) {
+    photic::DrawingLayer l;
+    l.name = attr(g, "inkscape:label");
+    l.style.color = attr(g, "stroke");
+    l.style.width = std::stod(attr(g, "stroke-width"));
+    l.style.opacity = std::stod(attr(g, "stroke-opacity"));
+    const std::size_t end = svg.find("</g>", g);
+    for (std::size_t e = svg.find("<poly", g); e < end; e = svg.find("<poly", e + 1)) {
+      photic::Polyline2D p;
+      p.closed = svg.compare(e, 8, "<polygon") == 0;
+      if (const std::string o = attr(e, "stroke-opacity"); !o.empty()) p.opacity = std::stod(o) / l.style.opacity;
+      p.color = attr(e, "stroke");
+      std::istringstream pts(attr(e, "points"));
+      for (std::string xy; pts >> xy;) {
+        const auto comma = xy.find(',');
+        p.points.push_back({std::stod(xy.substr(0, comma)), std::stod(xy.substr(comma + 1))});
+      }
+      l.polylines.push_back(std::move(p));
+    }
+    d.layers.push_back(std::move(l));
+  }
+  return d;
+}
 
 // Its own suite: a fixture class of one name must not span test files.
 class StrokesCli : public Cli {};
@@ -34,6 +72,25 @@ TEST_F(StrokesCli, StrokesGiveOneLayerPerLevelAndStats) {
     EXPECT_TRUE(j["strokes"]["timings_ms"].contains(t)) << t;
   const auto png = photic::readPng((dir_ / "s.png").string());
   EXPECT_GT(darkPixels(png), 1500u);
+  // The PNG is the SVG's content: the SVG read back and rasterised again
+  // gives the same pixels, but for its three-decimal rounding.
+  const photic::Drawing back = drawingOfSvg(text);
+  std::size_t strokesBack = 0;
+  for (const auto& l : back.layers)
+    if (l.name.rfind("strokes", 0) == 0) strokesBack += l.polylines.size();
+  EXPECT_EQ(strokesBack, j["strokes"]["strokes"].get<std::size_t>());
+  const photic::RasterImage again = photic::rasterize(back, photic::Background::White);
+  ASSERT_EQ(again.width, png.width);
+  ASSERT_EQ(again.rgba.size(), png.rgba.size());
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < png.rgba.size(); i += 4) {
+    int d = 0;
+    for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(png.rgba[i + k]) - int(again.rgba[i + k])));
+    differing += d > 8;
+  }
+  std::printf("PNG against its SVG rasterised again: %zu of %zu pixels differ by more than 8\n", differing,
+              png.rgba.size() / 4);
+  EXPECT_LT(differing, png.rgba.size() / 4 / 1000);
 }
 
 TEST_F(StrokesCli, StrokesOfChosenTypesOnlyAndTheBaseline) {

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "../core/parallel.h"
 #include "photic/core/error.h"
 #include "photic/strokes/fit.h"
 #include "photic/strokes/segment.h"
@@ -214,11 +215,18 @@ StrokeSet sketchStrokes(const std::vector<StrokeInputLine>& lines, const StrokeP
     st.components = embedding.components;
     if (!proceed(0.6)) return {};
     t = Clock::now();
-    for (int K : out.levelK) {
-      const std::vector<int> labels = discretize(embedding, K, params.discretization, params.seed);
-      levels.push_back(contiguousRuns(samples, labels, closed));
-      st.levels.push_back({K, labels.empty() ? 0 : *std::max_element(labels.begin(), labels.end()) + 1, 0});
-      if (!proceed(0.6 + 0.3 * double(levels.size()) / out.levelK.size())) return {};
+    // The levels are independent problems on the same embedding, each
+    // deterministic on its own: run side by side, the labels do not depend
+    // on the thread count.
+    std::vector<std::vector<int>> labels(out.levelK.size());
+    detail::parallelFor(labels.size(), 1, [&](std::size_t l) {
+      labels[l] = discretize(embedding, out.levelK[l], params.discretization, params.seed);
+    });
+    if (!proceed(0.9)) return {};
+    for (std::size_t l = 0; l < labels.size(); ++l) {
+      levels.push_back(contiguousRuns(samples, labels[l], closed));
+      const int clusters = labels[l].empty() ? 0 : *std::max_element(labels[l].begin(), labels[l].end()) + 1;
+      st.levels.push_back({out.levelK[l], clusters, 0});
     }
     st.discretizationMs = msSince(t);
   }

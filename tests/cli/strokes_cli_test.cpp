@@ -149,3 +149,16 @@ TEST_F(StrokesCli, StrokesAreTheSameFromASavedScene) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(StrokesCli, ThreadCountDoesNotChangeTheStrokes) {
+  const std::string in = quote(asset("cow.obj")) + " --strokes --spacing 4 --size 256x256 ";
+  ASSERT_EQ(run(in + "--threads 1 -o one.svg").code, 0);
+  ASSERT_EQ(run(in + "--threads 2 -o two.svg").code, 0);
+  const std::string one = readFile(dir_ / "one.svg");
+  EXPECT_NE(one.find("strokes K="), std::string::npos);
+  EXPECT_EQ(one, readFile(dir_ / "two.svg"));
+}
+
+}  // namespace

@@ -23,7 +23,7 @@ inline std::vector<StrokeInputLine> defaultDrawingLines(const std::string& name,
   scene.mesh.path = meshPath(name);
   scene.output.width = scene.output.height = width;
   RenderSession session;
-  return strokeInputs(*session.render(scene).frame, {});
+  return strokeInputs(*session.render(scene).frame, StrokeParameters{});
 }
 
 }  // namespace photic::bench

@@ -18,7 +18,7 @@ struct StrokeFlags {
 // registers them and what checks "given" share one list.
 struct StrokeFlagInfo {
   const char* name;
-  std::string StrokeFlags::*value;  // null for the three switches
+  std::string StrokeFlags::*value;
   const char* help;
 };
 const std::vector<StrokeFlagInfo>& strokeFlagTable();

@@ -3,13 +3,12 @@
 // can cancel. The result is a model-space SceneLight that the main thread
 // commits through the history (the worker never touches the AppState).
 #pragma once
-#include <atomic>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
+
+#include "background_job.h"
 
 #include "photic/lighting/optimal_light.h"
 #include "photic/scene/light_design.h"
@@ -38,23 +37,19 @@ class LightTool {
   // `view` (designViewOf) is read by the worker: the lines it judges.
   void start(std::shared_ptr<RenderSession> session, std::vector<int> region, AuxiliaryLight::Type type,
              LightGoal goal, DesignView view);
-  bool running() const { return running_.load(); }
+  bool running() const { return job_.running(); }
   // A run was started and its outcome has not been collected by poll() yet.
-  bool pending() const { return worker_.joinable(); }
-  double progress() const { return progress_.load(); }
+  bool pending() const { return job_.pending(); }
+  double progress() const { return job_.progress(); }
   // Asks the worker to stop; its outcome is then reported as cancelled.
-  void cancel() { cancel_.store(true); }
+  void cancel() { job_.cancel(); }
   // The outcome of a finished run, once (joins the worker). Empty while it runs.
   std::optional<Outcome> poll();
   // Cancels and waits: before the session's mesh or geometry may change.
   void stop();
 
  private:
-  std::thread worker_;
-  std::atomic<bool> running_{false}, cancel_{false};
-  std::atomic<double> progress_{0};
-  std::mutex mutex_;
-  std::optional<Outcome> outcome_;
+  BackgroundJob<Outcome> job_;
   std::shared_ptr<RenderSession> session_;
 };
 

@@ -5,29 +5,18 @@
 // drawing; the panel shows its progress and can cancel. The worker reads only
 // the frame it was given (shared, immutable) and never the AppState.
 #pragma once
-#include <atomic>
 #include <memory>
-#include <mutex>
 #include <optional>
-#include <thread>
-#include <vector>
 
+#include "background_job.h"
 #include "photic/scene/frame.h"
 
 namespace photic::gui {
 
 class StrokesJob {
  public:
-  // What a run is for: the frame's visible pieces of the stroked types (the
-  // cached VisibleLines they are), the width, and the parameters that decide
-  // the strokes (opacity and colour by stroke only restyle).
-  struct Key {
-    std::vector<const VisibleLines*> pieces;
-    int width = 0;
-    StrokeParameters parameters;
-    bool operator==(const Key&) const = default;
-  };
-  static Key keyOf(const Frame& frame, const StrokeParameters& parameters);
+  // What a run is for (scene/frame.h): the stroked pieces, size and parameters.
+  using Key = StrokesKey;
 
   struct Outcome {
     Key key;
@@ -44,20 +33,16 @@ class StrokesJob {
 
   // Starts a run (stopping one that runs); the frame is kept alive until done.
   void start(std::shared_ptr<const Frame> frame, const StrokeParameters& parameters, int width);
-  bool running() const { return running_.load(); }
+  bool running() const { return job_.running(); }
   const std::optional<Key>& startedKey() const { return started_; }
-  double progress() const { return progress_.load(); }
-  void cancel() { cancel_.store(true); }
+  double progress() const { return job_.progress(); }
+  void cancel() { job_.cancel(); }
   // The outcome of a finished run, once. Empty while it runs.
   std::optional<Outcome> poll();
   void stop();
 
  private:
-  std::thread worker_;
-  std::atomic<bool> running_{false}, cancel_{false};
-  std::atomic<double> progress_{0};
-  std::mutex mutex_;
-  std::optional<Outcome> outcome_;
+  BackgroundJob<Outcome> job_;
   std::optional<Key> started_;
 };
 

@@ -34,7 +34,7 @@ void updateStrokes(AppState& state) {
     return;
   }
   const std::shared_ptr<const Frame>& frame = view.render.result->frame;
-  const StrokesJob::Key key = StrokesJob::keyOf(*frame, params);
+  const StrokesJob::Key key = strokesKey(*frame, params);
   if (view.strokes.key == key) {
     if (view.strokes.composedSerial == view.render.serial) return;
     // The view's new render (a restyle, say) drawn with the strokes it already has.

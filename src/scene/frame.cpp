@@ -76,9 +76,7 @@ Drawing composeDrawing(const Frame& frame, const Scene& scene, std::vector<LineT
       stats->push_back(s);
     }
     // Stroked types are drawn by their strokes instead.
-    const auto& stroked = scene.strokes.parameters.types;
-    const bool replaced =
-        frame.strokes && (stroked.empty() || std::find(stroked.begin(), stroked.end(), fl.type) != stroked.end());
+    const bool replaced = frame.strokes && cutsIntoStrokes(scene.strokes.parameters, fl.type);
     if (!replaced) visible.push_back(std::move(v));
     if (scene.output.hiddenLines) hidden.push_back(std::move(h));
   }

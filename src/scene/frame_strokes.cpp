@@ -10,10 +10,6 @@ namespace photic {
 
 namespace {
 
-bool wanted(LineType type, const std::vector<LineType>& types) {
-  return types.empty() || std::find(types.begin(), types.end(), type) != types.end();
-}
-
 // A hue per stroke, golden-ratio apart so neighbours differ (colour by stroke).
 std::string strokeColor(std::size_t i) {
   const double h = std::fmod(0.13 + 0.618033988749895 * double(i), 1.0) * 6;
@@ -35,12 +31,12 @@ std::string strokeColor(std::size_t i) {
 
 }  // namespace
 
-std::vector<StrokeInputLine> strokeInputs(const Frame& frame, const std::vector<LineType>& types) {
+std::vector<StrokeInputLine> strokeInputs(const Frame& frame, const StrokeParameters& parameters) {
   std::vector<StrokeInputLine> out;
   const Camera& camera = frame.projector.camera();
   const bool perspective = camera.projection == Camera::Projection::Perspective;
   for (const FrameLines& fl : frame.lines) {
-    if (!wanted(fl.type, types) || !fl.split) continue;
+    if (!fl.split || !cutsIntoStrokes(parameters, fl.type)) continue;
     const VisibleLines& split = *fl.split;
     for (std::size_t i = 0; i < split.visible.size(); ++i) {
       const Polyline& piece = split.visible[i];
@@ -72,6 +68,15 @@ std::vector<StrokeInputLine> strokeInputs(const Frame& frame, const std::vector<
   return out;
 }
 
+StrokesKey strokesKey(const Frame& frame, const StrokeParameters& parameters) {
+  StrokesKey key{{}, frame.projector.width(), frame.projector.height(), parameters};
+  key.parameters.opacity = 1;
+  key.parameters.colorByStroke = false;
+  for (const FrameLines& fl : frame.lines)
+    if (cutsIntoStrokes(parameters, fl.type)) key.pieces.push_back(fl.split);
+  return key;
+}
+
 std::vector<DrawingLayer> strokeLayers(const StrokeSet& strokes, const SceneStrokes& settings) {
   std::vector<DrawingLayer> layers;
   auto levelName = [&](std::size_t l) {
@@ -88,22 +93,18 @@ std::vector<DrawingLayer> strokeLayers(const StrokeSet& strokes, const SceneStro
       if (l.name == name) return l;
     return layers.emplace_back(DrawingLayer{name, settings.style, {}});
   };
-  std::vector<std::size_t> order(strokes.strokes.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return strokes.strokes[a].level < strokes.strokes[b].level; });
+  // Strokes come level by level (sketchStrokes sorts within a level), so the
+  // layers come out coarse to fine. A stroke's sketchy rounds share its colour.
   std::size_t drawn = 0;
-  for (std::size_t i : order) {
-    const Stroke& s = strokes.strokes[i];
+  for (const Stroke& s : strokes.strokes) {
     const auto& hidden = settings.hiddenLevels;
     if (std::find(hidden.begin(), hidden.end(), s.level) != hidden.end()) continue;
+    if (s.round == 0) ++drawn;
     Polyline2D p;
     p.points = s.points;
     p.closed = s.closed;
-    p.opacity = settings.parameters.opacity;  // style-only: an opacity edit only recomposes
-    // Every sketchy round of a stroke in the stroke's one colour.
-    if (settings.parameters.colorByStroke) p.color = strokeColor(s.round == 0 ? drawn++ : drawn - 1);
-    else if (s.round == 0) ++drawn;
+    p.opacity = settings.parameters.opacity;
+    if (settings.parameters.colorByStroke) p.color = strokeColor(drawn - 1);
     layerOf(s).polylines.push_back(std::move(p));
   }
   return layers;

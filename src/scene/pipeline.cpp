@@ -89,18 +89,6 @@ struct LightsKey {
   bool operator==(const LightsKey&) const = default;
 };
 
-// The strokes stage reads the visible pieces of its types (identified by
-// the cached VisibleLines they are), their projection and its parameters
-// except the style-only ones (opacity, colour by stroke), which composing
-// applies (strokeLayers), so those edits only recompose.
-struct StrokesKey {
-  std::vector<const VisibleLines*> pieces;
-  SceneCamera camera;
-  int width = 0, height = 0;
-  StrokeParameters parameters;
-  bool operator==(const StrokesKey&) const = default;
-};
-
 // One line type's cached stages.
 struct TypeCache {
   std::optional<ExtractionKey> extraction;
@@ -137,7 +125,7 @@ struct RenderSession::State {
   std::array<TypeCache, kLineTypeCount> types;
   std::optional<ShadingKey> shadingKey;
   std::shared_ptr<const RasterImage> shading;
-  std::optional<StrokesKey> strokesKey;
+  std::optional<StrokesKey> strokesCacheKey;
   std::shared_ptr<const StrokeSet> strokes;
   StrokeStats strokeStats;
   // Time spent by prepare() since the last render, reported by that render.
@@ -391,24 +379,19 @@ RenderResult RenderSession::render(const Scene& scene, const std::function<bool(
   }
 
   if (scene.strokes.parameters.enabled) {
-    StrokesKey key{{}, scene.camera, scene.output.width, scene.output.height, scene.strokes.parameters};
-    key.parameters.opacity = 1;
-    key.parameters.colorByStroke = false;
-    const auto& types = scene.strokes.parameters.types;
-    for (const FrameLines& fl : frame->lines)
-      if (types.empty() || std::find(types.begin(), types.end(), fl.type) != types.end())
-        key.pieces.push_back(fl.split.get());
-    if (s.strokesKey == key) {
+    const StrokesKey key = strokesKey(*frame, scene.strokes.parameters);
+    if (s.strokesCacheKey == key) {
       cached("strokes");
     } else {
       result.addTiming("strokes", timed([&] {
         s.strokes = std::make_shared<const StrokeSet>(sketchStrokes(
-            strokeInputs(*frame, types), scene.strokes.parameters, scene.output.width, &s.strokeStats, progress));
+            strokeInputs(*frame, scene.strokes.parameters), scene.strokes.parameters, scene.output.width,
+            &s.strokeStats, progress));
       }));
       // A cancelled run is not kept: the next render computes it again.
       const bool cancelled = !s.strokeStats.warnings.empty() && s.strokeStats.warnings.back() == kStrokesCancelled;
-      if (cancelled) s.strokesKey.reset();
-      else s.strokesKey = key;
+      if (cancelled) s.strokesCacheKey.reset();
+      else s.strokesCacheKey = key;
     }
     frame->strokes = s.strokes;
     result.strokes = s.strokeStats;

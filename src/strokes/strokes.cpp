@@ -13,6 +13,7 @@
 #include <numeric>
 
 #include "../core/parallel.h"
+#include "checks.h"
 #include "photic/core/error.h"
 #include "photic/strokes/fit.h"
 #include "photic/strokes/segment.h"
@@ -52,12 +53,6 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw ParameterError("strokes: " + what);
 }
 
-std::string number(double v) {
-  std::string s = std::to_string(v);
-  while (s.size() > 1 && s.back() == '0') s.pop_back();
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
@@ -127,11 +122,9 @@ Scaled scaledLengths(const StrokeParameters& params, int widthPixels) {
 }  // namespace
 
 void validateStrokeParameters(const StrokeParameters& p) {
-  auto positive = [](double v) { return std::isfinite(v) && v > 0; };
-  auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0; };
-  require(positive(p.affinity.sigma), "sigma must be > 0 (got " + number(p.affinity.sigma) + ")");
-  require(nonNegative(p.affinity.alpha), "alpha must be >= 0 (got " + number(p.affinity.alpha) + ")");
-  require(positive(p.affinity.radius), "radius must be > 0 (got " + number(p.affinity.radius) + ")");
+  detail::requirePositive(p.affinity.sigma, "sigma");
+  detail::requireNonNegative(p.affinity.alpha, "alpha");
+  detail::requirePositive(p.affinity.radius, "radius");
   require(!p.levels.empty(), "the level list is empty");
   // More than a thousand strokes per level is no sketch, and the
   // eigensolve grows with K² (docs/strokes.md).
@@ -140,17 +133,21 @@ void validateStrokeParameters(const StrokeParameters& p) {
                                                 " (got " + std::to_string(K) + ")");
   require(p.referenceSamples >= 1, "reference samples must be >= 1");
   require(p.minSamplesPerStroke >= 2, "min samples per stroke must be >= 2");
-  require(positive(p.spacing), "spacing must be > 0 (got " + number(p.spacing) + ")");
-  require(positive(p.tangentRadius), "tangent radius must be > 0 (got " + number(p.tangentRadius) + ")");
-  require(nonNegative(p.lambda), "lambda must be >= 0 (got " + number(p.lambda) + ")");
-  require(nonNegative(p.overshoot), "overshoot must be >= 0 (got " + number(p.overshoot) + ")");
-  require(nonNegative(p.perturbation), "perturbation must be >= 0 (got " + number(p.perturbation) + ")");
-  require(nonNegative(p.minLength), "min length must be >= 0 (got " + number(p.minLength) + ")");
+  detail::requirePositive(p.spacing, "spacing");
+  detail::requirePositive(p.tangentRadius, "tangent radius");
+  detail::requireNonNegative(p.lambda, "lambda");
+  detail::requireNonNegative(p.overshoot, "overshoot");
+  detail::requireNonNegative(p.perturbation, "perturbation");
+  detail::requireNonNegative(p.minLength, "min length");
   require(p.sketchyRounds >= 1 && p.sketchyRounds <= 16, "sketchy rounds must be in 1..16");
-  require(p.opacity >= 0 && p.opacity <= 1, "opacity must be in [0, 1] (got " + number(p.opacity) + ")");
+  require(p.opacity >= 0 && p.opacity <= 1, "opacity must be in [0, 1] (got " + detail::strokesNumber(p.opacity) + ")");
   require(p.breakWindow >= 1, "break window must be >= 1");
   require(std::isfinite(p.breakAngleDegrees) && p.breakAngleDegrees > 0 && p.breakAngleDegrees < 180,
           "break angle must be in (0, 180) degrees");
+}
+
+bool cutsIntoStrokes(const StrokeParameters& params, LineType type) {
+  return params.types.empty() || std::find(params.types.begin(), params.types.end(), type) != params.types.end();
 }
 
 std::vector<int> scaledLevels(const StrokeParameters& params, std::size_t samples) {
@@ -270,7 +267,6 @@ StrokeSet sketchStrokes(const std::vector<StrokeInputLine>& lines, const StrokeP
         s.type = in.type;
         s.source = in.source;
         s.strength = in.strength;
-        s.opacity = params.opacity;
         s.round = round;
         out.strokes.push_back(std::move(s));
         if (round == 0) ++st.levels[l].strokes;

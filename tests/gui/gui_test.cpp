@@ -229,6 +229,27 @@ TEST_F(Gui, PaintLightUndoRedoSaveReloadExport) {
 // What the view shows is what an export of the view's size holds: the
 // OpenGL shading (the rasteriser's formulas and Projector's mapping) under
 // cairo's picture of the same Drawing. Only antialiased edges may differ.
+// The view (the screenshot's rectangle at x, y of the export's size) against
+// an export: pixels differing by more than 24 in a channel, and export pixels
+// whose red is below `inked`.
+struct ViewComparison {
+  int differing = 0, covered = 0;
+};
+ViewComparison compareViewWithExport(const photic::RasterImage& shot, int x, int y,
+                                     const photic::RasterImage& exported, int inked) {
+  ViewComparison c;
+  for (int j = 0; j < exported.height; ++j)
+    for (int i = 0; i < exported.width; ++i) {
+      const std::uint8_t* a = &shot.rgba[(std::size_t(y + j) * shot.width + x + i) * 4];
+      const std::uint8_t* b = &exported.rgba[(std::size_t(j) * exported.width + i) * 4];
+      int d = 0;
+      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a[k]) - int(b[k])));
+      if (d > 24) ++c.differing;
+      if (b[0] < inked) ++c.covered;
+    }
+  return c;
+}
+
 TEST_F(Gui, ViewMatchesAnExportOfItsSize) {
   REQUIRE_XVFB();
   const std::string script = "shading lambert\n"
@@ -248,16 +269,7 @@ TEST_F(Gui, ViewMatchesAnExportOfItsSize) {
   const photic::RasterImage exported = photic::readPng(path("export.png"));
   ASSERT_EQ(exported.width, w);
   ASSERT_EQ(exported.height, h);
-  int differing = 0, covered = 0;
-  for (int j = 0; j < h; ++j)
-    for (int i = 0; i < w; ++i) {
-      const std::uint8_t* a = &shot.rgba[(std::size_t(y + j) * shot.width + x + i) * 4];
-      const std::uint8_t* b = &exported.rgba[(std::size_t(j) * w + i) * 4];
-      int d = 0;
-      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a[k]) - int(b[k])));
-      if (d > 24) ++differing;
-      if (b[0] < 250) ++covered;
-    }
+  const auto [differing, covered] = compareViewWithExport(shot, x, y, exported, 250);
   EXPECT_GT(covered, w * h / 10) << "the model should fill a good part of the view";
   EXPECT_LT(differing, w * h / 50) << differing << " of " << w * h << " pixels differ";
 }
@@ -511,16 +523,7 @@ TEST_F(Gui, StrokesPanelRunsOnTheWorkerAndMatchesTheExport) {
   EXPECT_NE(readFile(path("export.svg")).find("strokes K="), std::string::npos);
   const photic::RasterImage shot = photic::readPng(path("shot.png"));
   const photic::RasterImage exported = photic::readPng(path("export.png"));
-  int differing = 0, covered = 0;
-  for (int j = 0; j < h; ++j)
-    for (int i = 0; i < w; ++i) {
-      const std::uint8_t* a = &shot.rgba[(std::size_t(y + j) * shot.width + x + i) * 4];
-      const std::uint8_t* b = &exported.rgba[(std::size_t(j) * w + i) * 4];
-      int d = 0;
-      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a[k]) - int(b[k])));
-      if (d > 24) ++differing;
-      if (b[0] < 200) ++covered;
-    }
+  const auto [differing, covered] = compareViewWithExport(shot, x, y, exported, 200);
   std::printf("view %dx%d: %d inked pixels in the export, %d differ from the view\n", w, h, covered, differing);
   EXPECT_GT(covered, w * h / 100);
   EXPECT_LT(differing, w * h / 50) << differing << " of " << w * h << " pixels differ";

@@ -48,11 +48,25 @@ struct Frame {
   std::shared_ptr<const StrokeSet> strokes;
 };
 
-// The strokes stage's input: every visible piece of the frame's types in
-// `types` (empty: all of the frame's), projected with frame.projector, with
+// The strokes stage's input: every visible piece of the frame's types that
+// `parameters` cuts into strokes (cutsIntoStrokes), projected with frame.projector, with
 // per point its view depth and density and the source line's strength.
 // Under perspective a piece is cut where it passes behind the eye.
-std::vector<StrokeInputLine> strokeInputs(const Frame& frame, const std::vector<LineType>& types);
+std::vector<StrokeInputLine> strokeInputs(const Frame& frame, const StrokeParameters& parameters);
+
+// What the strokes stage's result depends on for a frame: the visible pieces
+// of the stroked types (held, so that comparing their identity is safe; a
+// new view makes new pieces, so the view is in them), the output size and
+// the parameters but for the style-only ones (opacity and colour by stroke
+// are applied by strokeLayers, so their edits only recompose). The render
+// session and the GUI's worker both key on it.
+struct StrokesKey {
+  std::vector<std::shared_ptr<const VisibleLines>> pieces;
+  int width = 0, height = 0;
+  StrokeParameters parameters;
+  bool operator==(const StrokesKey&) const = default;
+};
+StrokesKey strokesKey(const Frame& frame, const StrokeParameters& parameters);
 
 // The stroke layers of a frame: one per level ("strokes K=90"; the baseline's
 // "strokes curvature-breaks"), or per level and source type with

@@ -61,7 +61,6 @@ struct Stroke {
   LineType type = LineType::Pel;
   int source = -1;                // the input line it came from
   double strength = 0;
-  double opacity = 1;
   int round = 0;                  // sketchy round (0 = the first drawing of it)
   bool closed = false;            // a whole closed line: the last point joins the first
 };
@@ -97,6 +96,9 @@ Segmentation segmentationFromString(const std::string& s);
 AffinityMeasure affinityMeasureFromString(const std::string& s);
 Discretization discretizationFromString(const std::string& s);
 StrokeOrder strokeOrderFromString(const std::string& s);
+
+// Whether `type` is cut into strokes: params.types lists it, or is empty.
+bool cutsIntoStrokes(const StrokeParameters& params, LineType type);
 
 // The K of each level for n samples (the rule in StrokeParameters::levels).
 std::vector<int> scaledLevels(const StrokeParameters& params, std::size_t samples);

@@ -1,0 +1,78 @@
+// One background computation at a time on its own thread, with progress and
+// cooperative cancel, its outcome collected once by the UI thread: what the
+// light optimiser (light_tool.h) and the view's strokes (strokes_job.h) share.
+// The work never touches the AppState; it reports through its Outcome.
+#pragma once
+#include <atomic>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace photic::gui {
+
+template <class Outcome>
+class BackgroundJob {
+ public:
+  BackgroundJob() = default;
+  BackgroundJob(const BackgroundJob&) = delete;
+  BackgroundJob& operator=(const BackgroundJob&) = delete;
+  ~BackgroundJob() { stop(); }
+
+  // Runs work() on the thread; the previous run must be over (polled or
+  // stopped: a finished one whose outcome nobody collected is joined and
+  // dropped here).
+  void start(std::function<Outcome()> work) {
+    if (worker_.joinable()) worker_.join();
+    cancel_.store(false);
+    progress_.store(0);
+    {
+      std::lock_guard lock(mutex_);
+      outcome_.reset();
+    }
+    running_.store(true);
+    worker_ = std::thread([this, work = std::move(work)] {
+      Outcome out = work();
+      {
+        std::lock_guard lock(mutex_);
+        outcome_ = std::move(out);
+      }
+      running_.store(false);
+    });
+  }
+  bool running() const { return running_.load(); }
+  // A run was started and its outcome has not been collected yet.
+  bool pending() const { return worker_.joinable(); }
+  double progress() const { return progress_.load(); }
+  void setProgress(double f) { progress_.store(f); }
+  void cancel() { cancel_.store(true); }
+  bool cancelled() const { return cancel_.load(); }
+  const std::atomic<bool>& cancelFlag() const { return cancel_; }
+  // The outcome of a finished run, once (joins the thread). Empty while it runs.
+  std::optional<Outcome> poll() {
+    if (running_.load() || !worker_.joinable()) return std::nullopt;
+    worker_.join();
+    std::lock_guard lock(mutex_);
+    auto out = std::move(outcome_);
+    outcome_.reset();
+    return out;
+  }
+  // Cancels and waits; the outcome is dropped. Returns whether a run was there.
+  bool stop() {
+    if (!worker_.joinable()) return false;
+    cancel_.store(true);
+    worker_.join();
+    std::lock_guard lock(mutex_);
+    outcome_.reset();
+    return true;
+  }
+
+ private:
+  std::thread worker_;
+  std::atomic<bool> running_{false}, cancel_{false};
+  std::atomic<double> progress_{0};
+  std::mutex mutex_;
+  std::optional<Outcome> outcome_;
+};
+
+}  // namespace photic::gui

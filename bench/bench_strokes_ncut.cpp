@@ -1,7 +1,8 @@
 // strokes_ncut/<n>: N-way normalized cuts (SPEC 4.3) at K = 90, the
 // eigensolve and the rotation discretisation, on n = 2000, 5000, 20000
 // samples. Counters: eigen_ms and discretize_ms (mean per run), components,
-// Lanczos restarts, entries of W.
+// Lanczos restarts, plain_lanczos (problems solved by plain, not
+// shift-invert, Lanczos), entries of W.
 //
 // The samples are those of a real drawing: bunny's default drawing (pel,
 // contours, boundaries) with its lines scaled so that the strokes stage's
@@ -76,6 +77,7 @@ void BM_strokes_ncut(benchmark::State& state, int n) {
   state.counters["discretize_ms"] = discretizeMs / runs;
   state.counters["components"] = e.components;
   state.counters["restarts"] = e.iterations;
+  state.counters["plain_lanczos"] = e.plainLanczos;
   state.counters["entries"] = double(W.nonZeros());
   state.counters["samples"] = double(W.n);
 }

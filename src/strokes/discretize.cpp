@@ -1,7 +1,7 @@
 // The discrete half of N-way normalized cuts (SPEC 4.3): K-way labels from
 // the spectral embedding, by Yu & Shi's iterative rotation or by k-means.
-// Single-threaded on purpose: the labels must not depend on the thread count,
-// and an iteration's products are small next to the eigensolve.
+// The labels must not depend on the thread count: the products X·A run in
+// fixed slices of rows, everything else on one thread.
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -10,9 +10,12 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "photic/core/error.h"
 #include "photic/strokes/ncut.h"
+#include "../core/parallel.h"
 
 namespace photic {
 
@@ -22,6 +25,8 @@ using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowM
 
 constexpr int kMaxRotationIterations = 100;
 constexpr int kMaxLloydIterations = 100;
+// Rows per slice of the products X·A.
+constexpr Eigen::Index kSliceRows = 512;
 
 // X, the rows to discretise, kept as the dense blocks it is made of. A
 // sample's row of the embedding is zero outside the eigenvectors of its own
@@ -38,16 +43,27 @@ struct BlockRows {
   int n = 0, K = 0;
   std::vector<Block> blocks;
 
-  // Y = X A (n × A.cols()); zero rows of X give zero rows of Y.
+  // Y = X A (n × A.cols()); zero rows of X give zero rows of Y. In slices
+  // of a fixed number of rows across threads: a row's products are the same
+  // whatever the thread count (the slices, not the threads, set how the
+  // product kernel groups rows).
   void multiply(const Matrix& A, Matrix& Y) const {
     Y.setZero(n, A.cols());
-    Matrix gathered, product;
-    for (const Block& b : blocks) {
-      gathered.resize(Eigen::Index(b.columns.size()), A.cols());
-      for (std::size_t c = 0; c < b.columns.size(); ++c) gathered.row(Eigen::Index(c)) = A.row(b.columns[c]);
-      product.noalias() = b.values * gathered;
-      for (std::size_t r = 0; r < b.rows.size(); ++r) Y.row(b.rows[r]) = product.row(Eigen::Index(r));
+    std::vector<Matrix> gathered(blocks.size());
+    std::vector<std::pair<int, int>> slices;  // (block, first row)
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      const Block& block = blocks[b];
+      gathered[b].resize(Eigen::Index(block.columns.size()), A.cols());
+      for (std::size_t c = 0; c < block.columns.size(); ++c) gathered[b].row(Eigen::Index(c)) = A.row(block.columns[c]);
+      for (std::size_t r = 0; r < block.rows.size(); r += kSliceRows) slices.emplace_back(int(b), int(r));
     }
+    detail::parallelFor(slices.size(), 1, [&](std::size_t s) {
+      const Block& block = blocks[slices[s].first];
+      const Eigen::Index first = slices[s].second;
+      const Eigen::Index count = std::min<Eigen::Index>(kSliceRows, Eigen::Index(block.rows.size()) - first);
+      const Matrix product = block.values.middleRows(first, count) * gathered[slices[s].first];
+      for (Eigen::Index r = 0; r < count; ++r) Y.row(block.rows[std::size_t(first + r)]) = product.row(r);
+    });
   }
   // S(label_i, ·) += x_i over the samples: the sums of each label's rows.
   void sumByLabel(const std::vector<int>& labels, Matrix& S) const {

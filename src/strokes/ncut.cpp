@@ -6,6 +6,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Spectra/SymEigsShiftSolver.h>
+#include <Spectra/SymEigsSolver.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,7 @@
 #include <string>
 
 #include "photic/core/error.h"
+#include "../core/parallel.h"
 
 namespace photic {
 
@@ -72,6 +74,7 @@ struct ComponentEigenpairs {
   Eigen::VectorXd values;
   Eigen::MatrixXd vectors;
   int iterations = 0;
+  bool plain = false;  // plain Lanczos
 };
 
 // N restricted to a component, in compressed columns (N is symmetric, so the
@@ -138,6 +141,35 @@ class ShiftInvert {
   Eigen::SimplicialLDLT<SparseMatrix> factor_;
 };
 
+// N x for Spectra's plain mode: each entry of y is a row of N dotted with x
+// (N is symmetric, so a compressed column is a row), in fixed blocks of rows
+// across threads: one sum per entry, in one order, whatever the thread count.
+class NormalizedAdjacencyProduct {
+ public:
+  using Scalar = double;
+  explicit NormalizedAdjacencyProduct(const SparseMatrix& N) : N_(N) {}
+  Eigen::Index rows() const { return N_.rows(); }
+  Eigen::Index cols() const { return N_.cols(); }
+  void perform_op(const double* x, double* y) const {
+    const int* outer = N_.outerIndexPtr();
+    const int* inner = N_.innerIndexPtr();
+    const double* value = N_.valuePtr();
+    const std::size_t m = std::size_t(N_.rows());
+    detail::parallelFor((m + kRowBlock - 1) / kRowBlock, 1, [&](std::size_t b) {
+      const std::size_t end = std::min(m, (b + 1) * kRowBlock);
+      for (std::size_t a = b * kRowBlock; a < end; ++a) {
+        double sum = 0;
+        for (int e = outer[a]; e < outer[a + 1]; ++e) sum += value[e] * x[inner[e]];
+        y[a] = sum;
+      }
+    });
+  }
+
+ private:
+  static constexpr std::size_t kRowBlock = 256;
+  const SparseMatrix& N_;
+};
+
 // A fixed start vector: ones (close to the leading D^{1/2}·1) plus a hashed
 // perturbation, so every run starts the same Krylov space (Spectra's init()
 // without an argument would draw one).
@@ -158,22 +190,46 @@ Eigen::VectorXd startVector(int m) {
 // no less time on the strokes_ncut benchmark.
 int lanczosSize(int nev) { return std::max(2 * nev + 1, 20); }
 
-// Shift-invert rather than the largest algebraic eigenvalues of N itself: on
-// the strokes_ncut benchmark (K = 90) the plain mode took 15 restarts and
-// 3× the time at 5K samples, 63 restarts and 8× at 20K.
-ComponentEigenpairs lanczosEigenpairs(const SparseMatrix& N, int nev) {
-  const int m = int(N.rows());
-  const int ncv = std::min(m, lanczosSize(nev));
-  ShiftInvert op(N);
-  Spectra::SymEigsShiftSolver<ShiftInvert> solver(op, nev, ncv, 1.0 + kShiftAboveOne);
+template <class Solver>
+ComponentEigenpairs runLanczos(Solver& solver, int m, Spectra::SortRule rule) {
   const Eigen::VectorXd v0 = startVector(m);
   solver.init(v0.data());
-  solver.compute(Spectra::SortRule::LargestMagn, 1000, kTolerance, Spectra::SortRule::LargestAlge);
+  solver.compute(rule, 1000, kTolerance, Spectra::SortRule::LargestAlge);
   ComponentEigenpairs out;
   out.values = solver.eigenvalues();
   out.vectors = solver.eigenvectors();
   out.iterations = int(solver.num_iterations());
   return out;
+}
+
+// Whether plain Lanczos on N beats shift-invert: m²/nnz is about how many
+// affinity radii the component spans (m samples, nnz/m of them within a
+// radius of each). Where that is small next to nev the leading eigenvalues
+// spread far below 1 (λ_90 = 0.39 on the 2K benchmark, 8 radii) and plain
+// Lanczos converges in three restarts on products cheaper than the solves
+// of a nearly dense factor: 2.5× faster there. Where it is not (5K: 42
+// radii, λ_90 = 0.90; nefertiti's 6K-sample component: 46; 20K: 395,
+// λ_90 = 0.9987) the eigenvalues crowd at 1 and shift-invert wins (plain
+// took 8 restarts and 1.6× the time on nefertiti, 86 restarts and 15× at
+// 20K). Measured with both modes forced on strokes_ncut and strokes_stage.
+bool plainLanczosPays(const SparseMatrix& N, int nev) {
+  const double m = double(N.rows());
+  return m * m <= 0.25 * nev * double(N.nonZeros());
+}
+
+ComponentEigenpairs lanczosEigenpairs(const SparseMatrix& N, int nev) {
+  const int m = int(N.rows());
+  const int ncv = std::min(m, lanczosSize(nev));
+  if (plainLanczosPays(N, nev)) {
+    NormalizedAdjacencyProduct op(N);
+    Spectra::SymEigsSolver<NormalizedAdjacencyProduct> solver(op, nev, ncv);
+    ComponentEigenpairs out = runLanczos(solver, m, Spectra::SortRule::LargestAlge);
+    out.plain = true;
+    return out;
+  }
+  ShiftInvert op(N);
+  Spectra::SymEigsShiftSolver<ShiftInvert> solver(op, nev, ncv, 1.0 + kShiftAboveOne);
+  return runLanczos(solver, m, Spectra::SortRule::LargestMagn);
 }
 
 // The leading eigenpairs of the component `members[0 .. m-1]`, at most nev
@@ -271,6 +327,7 @@ SpectralEmbedding spectralEmbedding(const SparseAffinity& W, int K) {
       const int* members = comps.members.data() + comps.start[c];
       pairs[c] = componentEigenpairs(W, members, size(c), wanted[c], degree, invSqrtDegree, local);
       out.iterations += pairs[c].iterations;
+      out.plainLanczos += pairs[c].plain;
       // All it has, all it may contribute, or all Lanczos would give.
       if (wanted[c] == size(c) || wanted[c] == most || pairs[c].values.size() < wanted[c]) done[c] = 1;
     }

@@ -11,6 +11,7 @@
 #include <random>
 #include <set>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "photic/core/error.h"
@@ -79,7 +80,47 @@ SparseAffinity chain(int n) {
   return fromTriplets(n, pairs);
 }
 
+// A cycle of n samples, each linked to those within `reach` steps with
+// weight exp(-d²/s²): circulant, so N's eigenvalues are
+// Σ_d w_d cos(2πkd/n) / Σ_d w_d over d = ±1 .. ±reach, k = 0 .. n−1.
+SparseAffinity bandedCycle(int n, int reach, double s, std::vector<double>& eigenvalues) {
+  std::vector<std::tuple<int, int, double>> pairs;
+  for (int i = 0; i < n; ++i)
+    for (int d = 1; d <= reach; ++d) pairs.emplace_back(i, (i + d) % n, std::exp(-double(d * d) / (s * s)));
+  eigenvalues.clear();
+  for (int k = 0; k < n; ++k) {
+    double num = 0, den = 0;
+    for (int d = 1; d <= reach; ++d) {
+      const double w = std::exp(-double(d * d) / (s * s));
+      num += 2 * w * std::cos(2 * M_PI * k * d / n);
+      den += 2 * w;
+    }
+    eigenvalues.push_back(num / den);
+  }
+  std::sort(eigenvalues.rbegin(), eigenvalues.rend());
+  return fromTriplets(n, pairs);
+}
+
 }  // namespace
+
+TEST(NormalizedCuts, CompactGraphTakesPlainLanczosWithAnalyticEigenvalues) {
+  // Each sample sees a sixth of the cycle (as on a small drawing, where one
+  // affinity radius covers much of it): the leading eigenvalues spread well
+  // below 1, and the plain Lanczos path is taken.
+  std::vector<double> expected;
+  const SparseAffinity W = bandedCycle(1200, 100, 40.0, expected);
+  const int K = 24;
+  const SpectralEmbedding e = spectralEmbedding(W, K);
+  ASSERT_EQ(e.k, K);
+  double worst = 0;
+  for (int j = 0; j < K; ++j) worst = std::max(worst, std::abs(e.eigenvalues[j] - expected[j]));
+  std::printf("banded cycle n=1200, reach 100: plain-Lanczos problems %d, λ_24=%.12f (analytic %.12f), worst error %.3g, "
+              "restarts %d\n", e.plainLanczos, e.eigenvalues[K - 1], expected[K - 1], worst, e.iterations);
+  EXPECT_EQ(e.plainLanczos, 1);
+  EXPECT_LT(worst, 1e-8);
+  // And a narrow band on the same cycle crowds the eigenvalues at 1: shift-invert.
+  EXPECT_EQ(spectralEmbedding(bandedCycle(1200, 3, 2.0, expected), K).plainLanczos, 0);
+}
 
 TEST(NormalizedCuts, CycleEigenvaluesAreAnalytic) {
   // A cycle of n equal weights: N's eigenvalues cos(2πk/n), each k ≠ 0,
@@ -263,4 +304,23 @@ TEST(Discretization, IndependentOfThreadCount) {
   EXPECT_EQ(std::get<1>(one), std::get<1>(two));
   EXPECT_EQ(std::get<2>(one), std::get<2>(two));
   EXPECT_TRUE(matchesBlocks(std::get<1>(one), 5));
+}
+
+TEST(Discretization, PlainLanczosAndSlicedProductsIndependentOfThreadCount) {
+  // The plain Lanczos path (its products in blocks of rows across threads)
+  // and a rotation over more rows than one slice of X·R.
+  std::vector<double> expected;
+  const SparseAffinity W = bandedCycle(1500, 200, 60.0, expected);
+  auto run = [&](int threads) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    const SpectralEmbedding e = spectralEmbedding(W, 20);
+    EXPECT_EQ(e.plainLanczos, 1);
+    return std::pair{e.rows, discretize(e, 20, Discretization::Rotation, 3)};
+  };
+  const auto one = run(1), two = run(2);
+  std::printf("plain path, 1500 samples, 1 vs 2 threads: embedding equal %d, labels equal %d, %d labels\n",
+              one.first == two.first, one.second == two.second, distinct(one.second));
+  EXPECT_EQ(one.first, two.first);
+  EXPECT_EQ(one.second, two.second);
+  EXPECT_EQ(distinct(one.second), 20);
 }

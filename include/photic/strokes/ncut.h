@@ -21,10 +21,12 @@ struct SpectralEmbedding {
   std::vector<double> eigenvalues;
   int components = 0;        // connected components of W
   int iterations = 0;        // Lanczos restarts, summed over the components' problems
+  int plainLanczos = 0;      // of those problems, how many plain (not shift-invert) Lanczos solved
 };
 
 // The leading K eigenvectors with Spectra's sparse Lanczos solver
-// (shift-invert about σ just above 1; a dense solver for small components).
+// (shift-invert about σ just above 1, or plain Lanczos on N for a component
+// that spans few affinity radii; a dense solver for small components).
 // W's connected components are separate problems (a component of m samples
 // has eigenvalue 1 with D^{1/2}·1 as eigenvector, and at most m
 // eigenvectors): the K leading eigenpairs over all components are taken

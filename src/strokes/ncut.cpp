@@ -16,6 +16,7 @@
 #include <string>
 
 #include "photic/core/error.h"
+#include "supernodal_ldlt.h"
 #include "../core/parallel.h"
 
 namespace photic {
@@ -119,7 +120,8 @@ ComponentEigenpairs denseEigenpairs(const SparseMatrix& N, int nev) {
 // eigenvalue 1: σ I − N is then positive definite, so a sparse LDLᵀ (AMD
 // ordering) factors it, and the eigenvalues nearest 1 — the clustered ones
 // that plain Lanczos converges on slowly — become the well separated
-// largest 1/(λ − σ).
+// largest 1/(λ − σ). The solves, most of the time, run in supernodes
+// (supernodal_ldlt.h).
 class ShiftInvert {
  public:
   using Scalar = double;
@@ -129,16 +131,16 @@ class ShiftInvert {
   void set_shift(double sigma) {
     SparseMatrix identity(N_.rows(), N_.cols());
     identity.setIdentity();
-    factor_.compute(sigma * identity - N_);
-    if (factor_.info() != Eigen::Success) throw std::runtime_error("normalized cuts: shifted N not factorisable");
+    if (!factor_.compute(sigma * identity - N_)) throw std::runtime_error("normalized cuts: shifted N not factorisable");
   }
   void perform_op(const double* x, double* y) const {
-    Eigen::Map<Eigen::VectorXd>(y, N_.rows()) = -factor_.solve(Eigen::Map<const Eigen::VectorXd>(x, N_.rows()));
+    factor_.solve(x, y);
+    Eigen::Map<Eigen::VectorXd>(y, N_.rows()) *= -1.0;
   }
 
  private:
   const SparseMatrix& N_;
-  Eigen::SimplicialLDLT<SparseMatrix> factor_;
+  detail::SupernodalLdlt factor_;
 };
 
 // N x for Spectra's plain mode: each entry of y is a row of N dotted with x

@@ -1,0 +1,226 @@
+// Basis functions, evaluation, validation and knot insertion of disk B-spline
+// curves (SPEC §5.1), after Piegl & Tiller's A2.1, A2.2, A2.3 and A5.1.
+#include "photic/dbsc/bspline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "control_points.h"
+
+namespace photic {
+
+using dbsc_detail::drop;
+using dbsc_detail::lift;
+
+namespace {
+
+[[noreturn]] void fail(const std::string& what) { throw ParameterError("disk B-spline: " + what); }
+
+std::string str(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// Multiplicity of the value knots[i] (counting every equal entry).
+int multiplicity(const std::vector<double>& knots, double t) {
+  return int(std::count(knots.begin(), knots.end(), t));
+}
+
+}  // namespace
+
+void validate(const DiskBSpline& curve) {
+  const int p = curve.degree;
+  if (p < 1) fail("degree must be at least 1, got " + std::to_string(p));
+  const int n = int(curve.disks.size());
+  if (n < p + 1)
+    fail("needs at least degree+1 = " + std::to_string(p + 1) + " control disks, got " + std::to_string(n));
+  const std::vector<double>& U = curve.knots;
+  if (int(U.size()) != n + p + 1)
+    fail("needs control disks + degree + 1 = " + std::to_string(n + p + 1) + " knots, got " +
+         std::to_string(U.size()));
+  for (int i = 0; i < n; ++i) {
+    const Disk& d = curve.disks[i];
+    if (!std::isfinite(d.centre.x) || !std::isfinite(d.centre.y) || !std::isfinite(d.radius))
+      fail("non-finite value at control disk " + std::to_string(i));
+    if (d.radius < 0) fail("negative radius " + str(d.radius) + " at control disk " + std::to_string(i));
+  }
+  for (std::size_t i = 0; i < U.size(); ++i) {
+    if (!std::isfinite(U[i])) fail("non-finite knot at index " + std::to_string(i));
+    if (i > 0 && U[i] < U[i - 1])
+      fail("knots must be non-decreasing, knot " + std::to_string(i) + " = " + str(U[i]) + " < " + str(U[i - 1]));
+  }
+  if (!(U[p] < U[n])) fail("empty parameter range [" + str(U[p]) + ", " + str(U[n]) + "]");
+  if (multiplicity(U, U[0]) != p + 1 || multiplicity(U, U.back()) != p + 1)
+    fail("knots must be clamped: the first and last degree+1 = " + std::to_string(p + 1) + " knots equal");
+  for (int i = p + 1; i < n; ++i)
+    if (multiplicity(U, U[i]) > p)
+      fail("interior knot " + str(U[i]) + " repeated more than degree = " + std::to_string(p) + " times");
+}
+
+double startParameter(const DiskBSpline& curve) { return curve.knots.at(std::size_t(curve.degree)); }
+double endParameter(const DiskBSpline& curve) { return curve.knots.at(curve.disks.size()); }
+
+int findSpan(const std::vector<double>& U, int p, double t) {
+  const int n = int(U.size()) - p - 1;  // number of basis functions
+  if (t >= U[n]) {
+    // t = b belongs to the last non-empty span.
+    int k = n - 1;
+    while (k > p && U[k] == U[k + 1]) --k;
+    return k;
+  }
+  if (t <= U[p]) return p;
+  int low = p, high = n;
+  int mid = (low + high) / 2;
+  while (t < U[mid] || t >= U[mid + 1]) {
+    if (t < U[mid]) high = mid;
+    else low = mid;
+    mid = (low + high) / 2;
+  }
+  return mid;
+}
+
+BasisValues basisFunctions(const std::vector<double>& U, int p, double t) {
+  BasisValues out;
+  out.span = findSpan(U, p, t);
+  t = std::clamp(t, U[p], U[U.size() - p - 1]);
+  const int i = out.span;
+  std::vector<double> left(p + 1), right(p + 1);
+  out.values.assign(p + 1, 0.0);
+  out.values[0] = 1.0;
+  for (int j = 1; j <= p; ++j) {
+    left[j] = t - U[i + 1 - j];
+    right[j] = U[i + j] - t;
+    double saved = 0.0;
+    for (int r = 0; r < j; ++r) {
+      const double temp = out.values[r] / (right[r + 1] + left[j - r]);
+      out.values[r] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    out.values[j] = saved;
+  }
+  return out;
+}
+
+BasisDerivatives basisDerivatives(const std::vector<double>& U, int p, double t, int order) {
+  BasisDerivatives out;
+  out.span = findSpan(U, p, t);
+  t = std::clamp(t, U[p], U[U.size() - p - 1]);
+  const int i = out.span, n = std::min(order, p);
+  // ndu: basis values (upper triangle) and knot differences (lower), as A2.3.
+  std::vector<std::vector<double>> ndu(p + 1, std::vector<double>(p + 1, 0.0)), a(2, std::vector<double>(p + 1));
+  std::vector<double> left(p + 1), right(p + 1);
+  ndu[0][0] = 1.0;
+  for (int j = 1; j <= p; ++j) {
+    left[j] = t - U[i + 1 - j];
+    right[j] = U[i + j] - t;
+    double saved = 0.0;
+    for (int r = 0; r < j; ++r) {
+      ndu[j][r] = right[r + 1] + left[j - r];
+      const double temp = ndu[r][j - 1] / ndu[j][r];
+      ndu[r][j] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    ndu[j][j] = saved;
+  }
+  out.derivatives.assign(std::max(order, 0) + 1, std::vector<double>(p + 1, 0.0));
+  for (int j = 0; j <= p; ++j) out.derivatives[0][j] = ndu[j][p];
+  for (int r = 0; r <= p; ++r) {
+    int s1 = 0, s2 = 1;
+    a[0][0] = 1.0;
+    for (int k = 1; k <= n; ++k) {
+      double d = 0.0;
+      const int rk = r - k, pk = p - k;
+      if (r >= k) {
+        a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
+        d = a[s2][0] * ndu[rk][pk];
+      }
+      const int j1 = rk >= -1 ? 1 : -rk, j2 = r - 1 <= pk ? k - 1 : p - r;
+      for (int j = j1; j <= j2; ++j) {
+        a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
+        d += a[s2][j] * ndu[rk + j][pk];
+      }
+      if (r <= pk) {
+        a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
+        d += a[s2][k] * ndu[r][pk];
+      }
+      out.derivatives[k][r] = d;
+      std::swap(s1, s2);
+    }
+  }
+  double factor = p;  // p! / (p - k)!
+  for (int k = 1; k <= n; ++k) {
+    for (double& v : out.derivatives[k]) v *= factor;
+    factor *= p - k;
+  }
+  return out;
+}
+
+DiskPoint dbsc_detail::evaluateValid(const DiskBSpline& curve, double t) {
+  const int p = curve.degree;
+  const BasisDerivatives b = basisDerivatives(curve.knots, p, t, 2);
+  Vec3 d[3];
+  for (int k = 0; k <= 2; ++k)
+    for (int j = 0; j <= p; ++j) d[k] += b.derivatives[k][j] * lift(curve.disks[b.span - p + j]);
+  DiskPoint out;
+  out.centre = {d[0].x, d[0].y};
+  out.dcentre = {d[1].x, d[1].y};
+  out.ddcentre = {d[2].x, d[2].y};
+  out.radius = d[0].z;
+  out.dradius = d[1].z;
+  out.ddradius = d[2].z;
+  return out;
+}
+
+DiskPoint evaluate(const DiskBSpline& curve, double t) {
+  validate(curve);
+  return dbsc_detail::evaluateValid(curve, t);
+}
+
+DiskBSpline insertKnot(const DiskBSpline& curve, double t, int times) {
+  validate(curve);
+  const int p = curve.degree, n = int(curve.disks.size()) - 1;  // n: last index, as the book
+  const std::vector<double>& UP = curve.knots;
+  if (!(t > startParameter(curve) && t < endParameter(curve)))
+    fail("knot insertion needs a < t < b, got t = " + str(t));
+  if (times < 0) fail("knot insertion count must be non-negative, got " + std::to_string(times));
+  const int s = multiplicity(UP, t), r = times;
+  if (r + s > p)
+    fail("inserting " + str(t) + " " + std::to_string(r) + " times would give multiplicity " +
+         std::to_string(r + s) + " > degree " + std::to_string(p));
+  if (r == 0) return curve;
+  const int k = findSpan(UP, p, t), mp = n + p + 1;
+  const std::vector<Vec3> P = lift(curve.disks);
+  std::vector<double> UQ(mp + r + 1);
+  std::vector<Vec3> Q(n + r + 1), R(p + 1);
+  for (int i = 0; i <= k; ++i) UQ[i] = UP[i];
+  for (int i = 1; i <= r; ++i) UQ[k + i] = t;
+  for (int i = k + 1; i <= mp; ++i) UQ[i + r] = UP[i];
+  for (int i = 0; i <= k - p; ++i) Q[i] = P[i];
+  for (int i = k - s; i <= n; ++i) Q[i + r] = P[i];
+  for (int i = 0; i <= p - s; ++i) R[i] = P[k - p + i];
+  int L = 0;
+  for (int j = 1; j <= r; ++j) {
+    L = k - p + j;
+    for (int i = 0; i <= p - j - s; ++i) {
+      const double alpha = (t - UP[L + i]) / (UP[i + k + 1] - UP[L + i]);
+      R[i] = alpha * R[i + 1] + (1.0 - alpha) * R[i];
+    }
+    Q[L] = R[0];
+    Q[k + r - j - s] = R[p - j - s];
+  }
+  for (int i = L + 1; i < k - s; ++i) Q[i] = R[i - L];
+  return {p, UQ, drop(Q)};
+}
+
+DiskBSpline scaleRadii(const DiskBSpline& curve, double factor) {
+  if (!(factor >= 0) || !std::isfinite(factor))
+    fail("radius scale factor must be finite and non-negative, got " + str(factor));
+  DiskBSpline out = curve;
+  for (Disk& d : out.disks) d.radius *= factor;
+  return out;
+}
+
+}  // namespace photic

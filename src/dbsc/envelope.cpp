@@ -1,0 +1,180 @@
+// Envelope, interior parameterisation and outline of a disk B-spline curve
+// (SPEC §5.2, §5.3). The outline is what a renderer fills; its vertices lie on
+// the region's boundary (envelope pieces and cap arcs), spaced adaptively.
+#include "photic/dbsc/envelope.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "control_points.h"
+
+namespace photic {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kGridPerSpan = 8;  // first samples per knot span, before refinement
+constexpr int kMaxDepth = 14;    // halvings below the first grid
+
+struct Sample {
+  double t = 0;
+  DiskPoint disk;
+  EnvelopePoint envelope;
+};
+
+Sample sampleAt(const DiskBSpline& curve, double t) {
+  Sample s;
+  s.t = t;
+  s.disk = dbsc_detail::evaluateValid(curve, t);
+  s.envelope = envelopeAt(s.disk);
+  return s;
+}
+
+double distanceToSegment(Vec2 x, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double len2 = dot(ab, ab);
+  const double f = len2 > 0 ? std::clamp(dot(x - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return norm(x - (a + f * ab));
+}
+
+// Halve [s0, s1] while the midpoint's envelope points stray from the chords
+// by more than the tolerance, or validity changes inside (to find where the
+// envelope starts or stops); appends the samples after s0 up to s1.
+void refine(const DiskBSpline& curve, const Sample& s0, const Sample& s1, int depth, double tolerance,
+            std::vector<Sample>& out) {
+  if (depth < kMaxDepth) {
+    const Sample mid = sampleAt(curve, 0.5 * (s0.t + s1.t));
+    const EnvelopePoint &e0 = s0.envelope, &e1 = s1.envelope, &em = mid.envelope;
+    bool split;
+    if (e0.valid && e1.valid && em.valid)
+      split = distanceToSegment(em.left, e0.left, e1.left) > tolerance ||
+              distanceToSegment(em.right, e0.right, e1.right) > tolerance;
+    else
+      split = e0.valid || e1.valid || em.valid;
+    if (split) {
+      refine(curve, s0, mid, depth + 1, tolerance, out);
+      refine(curve, mid, s1, depth + 1, tolerance, out);
+      return;
+    }
+  }
+  out.push_back(s1);
+}
+
+double angleOf(Vec2 v) { return std::atan2(v.y, v.x); }
+
+// Points strictly between `from` and `to` on the circle <c; r>, going the
+// way round that passes direction `through`; steps keep the sagitta within
+// the tolerance.
+void appendArc(Vec2 c, double r, Vec2 from, Vec2 to, Vec2 through, double tolerance, std::vector<Vec2>& out) {
+  if (!(r > 0)) return;
+  const double a0 = angleOf(from - c);
+  auto wrap = [](double a) { return a - 2 * kPi * std::floor(a / (2 * kPi)); };
+  const double ccw = wrap(angleOf(to - c) - a0), toThrough = wrap(angleOf(through) - a0);
+  const double sweep = toThrough <= ccw ? ccw : ccw - 2 * kPi;
+  const double step = std::min(2 * std::acos(std::max(-1.0, 1 - tolerance / r)), kPi / 2);
+  const int steps = std::max(1, int(std::ceil(std::abs(sweep) / step)));
+  for (int i = 1; i < steps; ++i) {
+    const double a = a0 + sweep * i / steps;
+    out.push_back(c + r * Vec2{std::cos(a), std::sin(a)});
+  }
+}
+
+std::vector<Sample> sampleEnvelope(const DiskBSpline& curve, double tolerance) {
+  const std::vector<double>& U = curve.knots;
+  std::vector<Sample> samples{sampleAt(curve, startParameter(curve))};
+  for (std::size_t k = std::size_t(curve.degree); k + 1 < U.size() - std::size_t(curve.degree); ++k) {
+    if (!(U[k] < U[k + 1])) continue;
+    for (int g = 1; g <= kGridPerSpan; ++g) {
+      const double t = g == kGridPerSpan ? U[k + 1] : U[k] + (U[k + 1] - U[k]) * g / kGridPerSpan;
+      const Sample next = sampleAt(curve, t);
+      const Sample prev = samples.back();
+      refine(curve, prev, next, 0, tolerance, samples);
+    }
+  }
+  return samples;
+}
+
+// Drops vertices strictly inside a sampled disk (not on the union's
+// boundary) and repeated vertices.
+std::vector<Vec2> keepBoundary(const std::vector<Vec2>& polygon, const std::vector<Sample>& samples) {
+  double scale = 1;
+  for (const Sample& s : samples) scale = std::max(scale, s.disk.radius);
+  const double eps = 1e-9 * scale;
+  std::vector<Vec2> out;
+  for (Vec2 x : polygon) {
+    bool inside = false;
+    for (const Sample& s : samples)
+      if (norm(x - s.disk.centre) < s.disk.radius - eps) {
+        inside = true;
+        break;
+      }
+    if (inside) continue;
+    if (!out.empty() && norm(x - out.back()) <= eps) continue;
+    out.push_back(x);
+  }
+  while (out.size() > 1 && norm(out.front() - out.back()) <= eps) out.pop_back();
+  return out;
+}
+
+}  // namespace
+
+EnvelopePoint envelopeAt(const DiskPoint& p) {
+  const double C = p.radius, D = p.dcentre.x, E = p.dcentre.y, F = p.dradius;
+  const double s = D * D + E * E, disc = s - F * F;
+  if (!(s > 0) || !(disc > 0)) return {p.centre, p.centre, false};
+  const double q = std::sqrt(disc);
+  const Vec2 left{(-C * D * F + C * E * q) / s, (-C * E * F - C * D * q) / s};
+  const Vec2 right{(-C * D * F - C * E * q) / s, (-C * E * F + C * D * q) / s};
+  return {p.centre + left, p.centre + right, true};
+}
+
+EnvelopePoint envelopeAt(const DiskBSpline& curve, double t) { return envelopeAt(evaluate(curve, t)); }
+
+Vec2 interiorPoint(const DiskBSpline& curve, double t, double u) {
+  const DiskPoint p = evaluate(curve, t);
+  const EnvelopePoint e = envelopeAt(p);
+  if (!e.valid) return p.centre;
+  u = std::clamp(u, -1.0, 1.0);
+  const Vec2 side = u >= 0 ? e.left : e.right;
+  return p.centre + std::abs(u) * (side - p.centre);
+}
+
+std::vector<Vec2> outline(const DiskBSpline& curve, double tolerance) {
+  validate(curve);
+  if (!(tolerance > 0) || !std::isfinite(tolerance)) {
+    std::ostringstream s;
+    s << "disk B-spline outline: tolerance must be positive and finite, got " << tolerance;
+    throw ParameterError(s.str());
+  }
+  const std::vector<Sample> samples = sampleEnvelope(curve, tolerance);
+  std::vector<const Sample*> valid;
+  for (const Sample& s : samples)
+    if (s.envelope.valid) valid.push_back(&s);
+
+  std::vector<Vec2> polygon;
+  if (valid.empty()) {
+    // The centre never moves faster than the radius changes: every disk lies
+    // in the largest one, which is the region.
+    const Sample* big = &samples.front();
+    for (const Sample& s : samples)
+      if (s.disk.radius > big->disk.radius) big = &s;
+    const Vec2 c = big->disk.centre, start = c + Vec2{big->disk.radius, 0};
+    polygon.push_back(start);
+    appendArc(c, big->disk.radius, start, start, {0, 1}, tolerance, polygon);
+    if (polygon.size() < 3) polygon.clear();
+    return polygon;
+  }
+  for (const Sample* s : valid) polygon.push_back(s->envelope.left);
+  const Sample& last = *valid.back();
+  appendArc(last.disk.centre, last.disk.radius, last.envelope.left, last.envelope.right, last.disk.dcentre,
+            tolerance, polygon);
+  for (auto it = valid.rbegin(); it != valid.rend(); ++it) polygon.push_back((*it)->envelope.right);
+  const Sample& first = *valid.front();
+  appendArc(first.disk.centre, first.disk.radius, first.envelope.right, first.envelope.left,
+            -1.0 * first.disk.dcentre, tolerance, polygon);
+  return keepBoundary(polygon, samples);
+}
+
+}  // namespace photic

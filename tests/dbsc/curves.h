@@ -1,0 +1,42 @@
+// Curves and measurements shared by the DBSC tests (SPEC §5).
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "photic/dbsc/bspline.h"
+
+namespace photic::test {
+
+// A cubic with uneven knots and radii that change slower than the centre
+// moves (so the envelope is valid everywhere).
+inline DiskBSpline sampleCurve() {
+  DiskBSpline c;
+  c.degree = 3;
+  c.knots = {0, 0, 0, 0, 0.7, 1.5, 2.9, 4, 4, 4, 4};
+  c.disks = {{{0, 0}, 0.5}, {{2, 3}, 0.8}, {{5, 3.5}, 1.2}, {{7, 0}, 0.6},
+             {{10, -1}, 0.9}, {{12, 2}, 0.7}, {{14, 4}, 0.4}};
+  return c;
+}
+
+// Cubic with knot 2 of multiplicity k (1..3) among the knots 1, 2, 3.
+inline DiskBSpline curveWithKnot(int k) {
+  DiskBSpline c;
+  c.degree = 3;
+  c.knots = {0, 0, 0, 0, 1};
+  for (int i = 0; i < k; ++i) c.knots.push_back(2);
+  for (double u : {3.0, 4.0, 4.0, 4.0, 4.0}) c.knots.push_back(u);
+  const Disk pool[] = {{{0, 0}, 0.5}, {{1, 2.5}, 0.9}, {{3, 3}, 0.4}, {{4.5, 0.5}, 1.1}, {{6, -1}, 0.7},
+                       {{7.5, 1}, 0.3}, {{9, 3}, 1.0}, {{11, 2}, 0.6}};
+  const std::size_t n = c.knots.size() - 4;
+  c.disks.assign(pool, pool + n);
+  return c;
+}
+
+inline std::vector<double> samples(double a, double b, int count) {
+  std::vector<double> t;
+  for (int i = 0; i < count; ++i) t.push_back(a + (b - a) * i / (count - 1));
+  return t;
+}
+
+}  // namespace photic::test

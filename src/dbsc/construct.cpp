@@ -5,6 +5,7 @@
 // radius function follows the same parameterisation as the centre curve.
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -73,6 +74,53 @@ DiskBSpline finish(int degree, std::vector<double> knots, const std::vector<Vec3
   }
   validate(out);
   return out;
+}
+
+// Lawson & Hanson's active-set NNLS: min |A x - b| subject to x >= 0. The
+// radius column of the approximation uses it so that every control radius
+// is non-negative (validate() requires it; then r(t) >= 0 everywhere).
+Eigen::VectorXd nonNegativeLeastSquares(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
+  const int n = int(A.cols());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  std::vector<bool> passive(n, false);
+  const double tol = 1e-12 * std::max(1.0, A.cwiseAbs().maxCoeff()) * std::max(1.0, b.cwiseAbs().maxCoeff());
+  auto solvePassive = [&]() {
+    std::vector<int> idx;
+    for (int i = 0; i < n; ++i)
+      if (passive[i]) idx.push_back(i);
+    Eigen::MatrixXd Ap(A.rows(), Eigen::Index(idx.size()));
+    for (std::size_t j = 0; j < idx.size(); ++j) Ap.col(Eigen::Index(j)) = A.col(idx[j]);
+    const Eigen::VectorXd zp = Ap.colPivHouseholderQr().solve(b);
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+    for (std::size_t j = 0; j < idx.size(); ++j) z(idx[j]) = zp(Eigen::Index(j));
+    return z;
+  };
+  for (int outer = 0; outer < 3 * n + 10; ++outer) {
+    const Eigen::VectorXd w = A.transpose() * (b - A * x);
+    int best = -1;
+    for (int i = 0; i < n; ++i)
+      if (!passive[i] && w(i) > tol && (best < 0 || w(i) > w(best))) best = i;
+    if (best < 0) break;
+    passive[best] = true;
+    for (int inner = 0; inner <= n; ++inner) {
+      const Eigen::VectorXd z = solvePassive();
+      double alpha = 1.0;
+      bool feasible = true;
+      for (int i = 0; i < n; ++i)
+        if (passive[i] && z(i) <= 0) {
+          feasible = false;
+          alpha = std::min(alpha, x(i) / (x(i) - z(i)));
+        }
+      if (feasible) {
+        x = z;
+        break;
+      }
+      x += alpha * (z - x);
+      for (int i = 0; i < n; ++i)
+        if (passive[i] && x(i) <= 0) passive[i] = false, x(i) = 0;
+    }
+  }
+  return x;
 }
 
 double largest(const std::vector<double>& radii) {
@@ -147,8 +195,12 @@ DiskBSpline approximateDisks(const std::vector<Vec2>& points, const std::vector<
       }
       for (int c = 0; c < 3; ++c) R(k - 1, c) = rk[c];
     }
+    // The columns are independent problems with one matrix; the radius one
+    // is constrained to non-negative control radii.
     const Eigen::MatrixXd X = N.colPivHouseholderQr().solve(R);
-    for (int i = 1; i < n; ++i) control[i] = {X(i - 1, 0), X(i - 1, 1), X(i - 1, 2)};
+    Eigen::VectorXd radius = X.col(2);
+    if (radius.minCoeff() < 0) radius = nonNegativeLeastSquares(N, R.col(2));
+    for (int i = 1; i < n; ++i) control[i] = {X(i - 1, 0), X(i - 1, 1), radius(i - 1)};
   }
   return finish(p, std::move(U), control, largest(radii));
 }

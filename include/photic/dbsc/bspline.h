@@ -99,9 +99,11 @@ DiskBSpline interpolateDisks(const std::vector<Vec2>& points, const std::vector<
 
 // 9.4.1 least-squares approximation with `controlDisks` control disks: the
 // first and last data disks are interpolated, the rest fitted in the least
-// squares sense at ū_k, knots by (9.69). controlDisks == points.size() is
-// interpolation. Throws as interpolateDisks, and for controlDisks outside
-// [degree + 1, points.size()].
+// squares sense at ū_k, knots by (9.69). The centres are an unconstrained
+// fit; the control radii are fitted under r_i >= 0 (Lawson-Hanson NNLS, used
+// only where the plain fit has a negative one), so r(t) >= 0 always.
+// controlDisks == points.size() is interpolation. Throws as interpolateDisks
+// for bad data, and for controlDisks outside [degree + 1, points.size()].
 DiskBSpline approximateDisks(const std::vector<Vec2>& points, const std::vector<double>& radii, int degree,
                              int controlDisks, Parameterization parameterization);
 

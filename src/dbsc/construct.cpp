@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "control_points.h"
@@ -15,15 +14,11 @@
 
 namespace photic {
 
+using dbsc_detail::number;
+
 namespace {
 
 [[noreturn]] void fail(const std::string& what) { throw ParameterError("disk B-spline fit: " + what); }
-
-std::string str(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 void checkData(const std::vector<Vec2>& points, const std::vector<double>& radii, int degree) {
   if (degree < 1) fail("degree must be at least 1, got " + std::to_string(degree));
@@ -34,7 +29,7 @@ void checkData(const std::vector<Vec2>& points, const std::vector<double>& radii
   for (std::size_t k = 0; k < points.size(); ++k) {
     if (!std::isfinite(points[k].x) || !std::isfinite(points[k].y) || !std::isfinite(radii[k]))
       fail("non-finite value at data point " + std::to_string(k));
-    if (radii[k] < 0) fail("negative radius " + str(radii[k]) + " at data point " + std::to_string(k));
+    if (radii[k] < 0) fail("negative radius " + number(radii[k]) + " at data point " + std::to_string(k));
   }
 }
 
@@ -69,7 +64,7 @@ DiskBSpline finish(int degree, std::vector<double> knots, const std::vector<Vec3
     double& r = out.disks[i].radius;
     if (r < 0 && r > -1e-12 * radiusScale) r = 0;
     if (r < 0)
-      fail("the fitted curve needs a negative control radius " + str(r) + " at control disk " + std::to_string(i) +
+      fail("the fitted curve needs a negative control radius " + number(r) + " at control disk " + std::to_string(i) +
            " (radii vary too fast for the point spacing)");
   }
   validate(out);

@@ -34,7 +34,8 @@ DiskBSpline elevateDegree(const DiskBSpline& curve, int by) {
   bezalfs[0][0] = bezalfs[ph][p] = 1.0;
   for (int i = 1; i <= ph2; ++i) {
     const double inv = 1.0 / binomial(ph, i);
-    for (int j = std::max(0, i - t); j <= std::min(p, i); ++j) bezalfs[i][j] = inv * binomial(p, j) * binomial(t, i - j);
+    for (int j = std::max(0, i - t); j <= std::min(p, i); ++j)
+      bezalfs[i][j] = inv * binomial(p, j) * binomial(t, i - j);
   }
   for (int i = ph2 + 1; i <= ph - 1; ++i)
     for (int j = std::max(0, i - t); j <= std::min(p, i); ++j) bezalfs[i][j] = bezalfs[ph - i][p - j];

@@ -171,7 +171,8 @@ TEST(DbscConstruct, BadInputGivesOneClearLine) {
   others.push_back(errorOf([&] { interpolateDisks(nan.points, nan.radii, 3, chord); }));
   others.push_back(errorOf([&] { interpolateDisks(negative.points, negative.radii, 3, chord); }));
   others.push_back(errorOf([&] { interpolateDisks(same.points, same.radii, 3, chord); }));
-  others.push_back(errorOf([&] { interpolateDisks({{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}, {0, 0, 3, 0, 0}, 3, chord); }));
+  const std::vector<Vec2> row{{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}};
+  others.push_back(errorOf([&] { interpolateDisks(row, {0, 0, 3, 0, 0}, 3, chord); }));
   others.push_back(errorOf([&] { approximateDisks(d.points, d.radii, 3, 3, chord); }));
   others.push_back(errorOf([&] { approximateDisks(d.points, d.radii, 3, 11, chord); }));
   others.push_back(errorOf([&] { approximateDisks(nan.points, nan.radii, 3, 5, chord); }));

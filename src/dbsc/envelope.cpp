@@ -9,20 +9,11 @@
 #include <string>
 
 #include "control_points.h"
+#include "envelope_samples.h"
 
 namespace photic {
 
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr int kGridPerSpan = 8;  // first samples per knot span, before refinement
-constexpr int kMaxDepth = 14;    // halvings below the first grid
-
-struct Sample {
-  double t = 0;
-  DiskPoint disk;
-  EnvelopePoint envelope;
-};
+namespace dbsc_detail {
 
 Sample sampleAt(const DiskBSpline& curve, double t) {
   Sample s;
@@ -31,6 +22,17 @@ Sample sampleAt(const DiskBSpline& curve, double t) {
   s.envelope = envelopeAt(s.disk);
   return s;
 }
+
+}  // namespace dbsc_detail
+
+namespace {
+
+using dbsc_detail::kPi;
+using dbsc_detail::Sample;
+using dbsc_detail::sampleAt;
+
+constexpr int kGridPerSpan = 8;  // first samples per knot span, before refinement
+constexpr int kMaxDepth = 14;    // halvings below the first grid
 
 double distanceToSegment(Vec2 x, Vec2 a, Vec2 b) {
   const Vec2 ab = b - a;
@@ -62,17 +64,22 @@ void refine(const DiskBSpline& curve, const Sample& s0, const Sample& s1, int de
   out.push_back(s1);
 }
 
+}  // namespace
+
+namespace dbsc_detail {
+
 double angleOf(Vec2 v) { return std::atan2(v.y, v.x); }
 
-// Points strictly between `from` and `to` on the circle <c; r>, going the
-// way round that passes direction `through`; steps keep the sagitta within
-// the tolerance.
-void appendArc(Vec2 c, double r, Vec2 from, Vec2 to, Vec2 through, double tolerance, std::vector<Vec2>& out) {
-  if (!(r > 0)) return;
+ArcSweep arcSweep(Vec2 c, Vec2 from, Vec2 to, Vec2 through) {
   const double a0 = angleOf(from - c);
   auto wrap = [](double a) { return a - 2 * kPi * std::floor(a / (2 * kPi)); };
   const double ccw = wrap(angleOf(to - c) - a0), toThrough = wrap(angleOf(through) - a0);
-  const double sweep = toThrough <= ccw ? ccw : ccw - 2 * kPi;
+  return {a0, toThrough <= ccw ? ccw : ccw - 2 * kPi};
+}
+
+void appendArc(Vec2 c, double r, Vec2 from, Vec2 to, Vec2 through, double tolerance, std::vector<Vec2>& out) {
+  if (!(r > 0)) return;
+  const auto [a0, sweep] = arcSweep(c, from, to, through);
   const double step = std::min(2 * std::acos(std::max(-1.0, 1 - tolerance / r)), kPi / 2);
   const int steps = std::max(1, int(std::ceil(std::abs(sweep) / step)));
   for (int i = 1; i < steps; ++i) {
@@ -95,6 +102,12 @@ std::vector<Sample> sampleEnvelope(const DiskBSpline& curve, double tolerance) {
   }
   return samples;
 }
+
+}  // namespace dbsc_detail
+
+namespace {
+
+using dbsc_detail::appendArc;
 
 // Drops vertices strictly inside a sampled disk (not on the union's
 // boundary) and repeated vertices.
@@ -141,14 +154,29 @@ Vec2 interiorPoint(const DiskBSpline& curve, double t, double u) {
   return p.centre + std::abs(u) * (side - p.centre);
 }
 
-std::vector<Vec2> outline(const DiskBSpline& curve, double tolerance) {
+namespace dbsc_detail {
+
+void checkTolerance(const char* what, const DiskBSpline& curve, double tolerance) {
   validate(curve);
   if (!(tolerance > 0) || !std::isfinite(tolerance)) {
     std::ostringstream s;
-    s << "disk B-spline outline: tolerance must be positive and finite, got " << tolerance;
+    s << "disk B-spline " << what << ": tolerance must be positive and finite, got " << tolerance;
     throw ParameterError(s.str());
   }
-  const std::vector<Sample> samples = sampleEnvelope(curve, tolerance);
+}
+
+const Sample& largestDisk(const std::vector<Sample>& samples) {
+  const Sample* big = &samples.front();
+  for (const Sample& s : samples)
+    if (s.disk.radius > big->disk.radius) big = &s;
+  return *big;
+}
+
+}  // namespace dbsc_detail
+
+std::vector<Vec2> outline(const DiskBSpline& curve, double tolerance) {
+  dbsc_detail::checkTolerance("outline", curve, tolerance);
+  const std::vector<Sample> samples = dbsc_detail::sampleEnvelope(curve, tolerance);
   std::vector<const Sample*> valid;
   for (const Sample& s : samples)
     if (s.envelope.valid) valid.push_back(&s);
@@ -157,9 +185,7 @@ std::vector<Vec2> outline(const DiskBSpline& curve, double tolerance) {
   if (valid.empty()) {
     // The centre never moves faster than the radius changes: every disk lies
     // in the largest one, which is the region.
-    const Sample* big = &samples.front();
-    for (const Sample& s : samples)
-      if (s.disk.radius > big->disk.radius) big = &s;
+    const Sample* big = &dbsc_detail::largestDisk(samples);
     const Vec2 c = big->disk.centre, start = c + Vec2{big->disk.radius, 0};
     polygon.push_back(start);
     appendArc(c, big->disk.radius, start, start, {0, 1}, tolerance, polygon);

@@ -8,6 +8,10 @@
 
 namespace photic::test {
 
+constexpr double kPi = 3.14159265358979323846;
+
+inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+
 // A cubic with uneven knots and radii that change slower than the centre
 // moves (so the envelope is valid everywhere).
 inline DiskBSpline sampleCurve() {
@@ -30,6 +34,18 @@ inline DiskBSpline curveWithKnot(int k) {
                        {{7.5, 1}, 0.3}, {{9, 3}, 1.0}, {{11, 2}, 0.6}};
   const std::size_t n = c.knots.size() - 4;
   c.disks.assign(pool, pool + n);
+  return c;
+}
+
+// A straight DBSC along x from 0 to L with the given control radii.
+inline DiskBSpline straight(double length, const std::vector<double>& radii) {
+  DiskBSpline c;
+  c.degree = 3;
+  const int n = int(radii.size());
+  for (int i = 0; i < n; ++i) c.disks.push_back({{length * i / (n - 1), 0}, radii[i]});
+  c.knots.assign(4, 0.0);
+  for (int j = 1; j <= n - 4; ++j) c.knots.push_back(double(j) / (n - 3));
+  c.knots.insert(c.knots.end(), 4, 1.0);
   return c;
 }
 

@@ -12,12 +12,11 @@
 
 using namespace photic;
 using photic::test::samples;
+using photic::test::cross;
+using photic::test::kPi;
+using photic::test::straight;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 
 double area(const std::vector<Vec2>& poly) {
   double a = 0;
@@ -42,18 +41,6 @@ int selfIntersections(const std::vector<Vec2>& poly) {
       if (segmentsMeet(poly[i], poly[(i + 1) % n], poly[j], poly[(j + 1) % n])) ++count;
     }
   return count;
-}
-
-// A straight DBSC along x from 0 to L with the given control radii.
-DiskBSpline straight(double length, const std::vector<double>& radii) {
-  DiskBSpline c;
-  c.degree = 3;
-  const int n = int(radii.size());
-  for (int i = 0; i < n; ++i) c.disks.push_back({{length * i / (n - 1), 0}, radii[i]});
-  c.knots.assign(4, 0.0);
-  for (int j = 1; j <= n - 4; ++j) c.knots.push_back(double(j) / (n - 3));
-  c.knots.insert(c.knots.end(), 4, 1.0);
-  return c;
 }
 
 }  // namespace

@@ -1,0 +1,44 @@
+// The sampling behind outline(), shared with the Bézier outline and the
+// triangulation (SPEC §5.2, §5.3): adaptive envelope samples, cap arcs.
+#pragma once
+#include <vector>
+
+#include "photic/core/vec.h"
+#include "photic/dbsc/bspline.h"
+#include "photic/dbsc/envelope.h"
+
+namespace photic::dbsc_detail {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Sample {
+  double t = 0;
+  DiskPoint disk;
+  EnvelopePoint envelope;
+};
+
+Sample sampleAt(const DiskBSpline& curve, double t);
+
+// validate() and a positive finite tolerance, else ParameterError naming `what`.
+void checkTolerance(const char* what, const DiskBSpline& curve, double tolerance);
+
+// Parameters from a to b: 8 per knot span, halved until the envelope's chord
+// error is within the tolerance on both sides and where validity changes
+// (depth at most 14). Includes both ends.
+std::vector<Sample> sampleEnvelope(const DiskBSpline& curve, double tolerance);
+
+// The sample with the largest radius (the region when no envelope exists).
+const Sample& largestDisk(const std::vector<Sample>& samples);
+
+// The arc of a circle centred at c from `from` to `to` going the way round
+// that passes direction `through`: start angle and signed sweep in radians.
+struct ArcSweep {
+  double start = 0, sweep = 0;
+};
+ArcSweep arcSweep(Vec2 c, Vec2 from, Vec2 to, Vec2 through);
+
+// Points strictly between `from` and `to` on <c; r> along arcSweep, steps
+// with sagitta at most the tolerance (and at most 90°).
+void appendArc(Vec2 c, double r, Vec2 from, Vec2 to, Vec2 through, double tolerance, std::vector<Vec2>& out);
+
+}  // namespace photic::dbsc_detail

@@ -1,0 +1,84 @@
+// Triangulation of a disk B-spline curve's region over its (t, u)
+// parameterisation (SPEC §5.3): a strip along t, fans at the round caps.
+#include <cmath>
+
+#include "envelope_samples.h"
+#include "photic/dbsc/envelope.h"
+#include "photic/dbsc/outline.h"
+
+namespace photic {
+
+namespace {
+
+using dbsc_detail::Sample;
+
+constexpr int kColumns = 5;  // u = -1, -0.5, 0, 0.5, 1
+
+int addVertex(StrokeMesh& mesh, Vec2 position, double t, double u) {
+  mesh.positions.push_back(position);
+  mesh.tu.push_back({t, u});
+  return int(mesh.positions.size()) - 1;
+}
+
+void addTriangle(StrokeMesh& mesh, int a, int b, int c) { mesh.triangles.insert(mesh.triangles.end(), {a, b, c}); }
+
+// Fan from `centre` over the arc from vertex `from` to vertex `to` (passing
+// direction `through`), u running linearly in angle from uFrom to uTo.
+void fan(StrokeMesh& mesh, const Sample& s, int centre, int from, int to, double uFrom, double uTo, Vec2 through,
+         double tolerance) {
+  std::vector<Vec2> arc;
+  dbsc_detail::appendArc(s.disk.centre, s.disk.radius, mesh.positions[std::size_t(from)],
+                         mesh.positions[std::size_t(to)], through, tolerance, arc);
+  int previous = from;
+  const double steps = double(arc.size() + 1);
+  for (std::size_t i = 0; i < arc.size(); ++i) {
+    const int v = addVertex(mesh, arc[i], s.t, uFrom + (uTo - uFrom) * double(i + 1) / steps);
+    addTriangle(mesh, centre, previous, v);
+    previous = v;
+  }
+  addTriangle(mesh, centre, previous, to);
+}
+
+}  // namespace
+
+StrokeMesh triangulate(const DiskBSpline& curve, double tolerance) {
+  dbsc_detail::checkTolerance("triangulation", curve, tolerance);
+  const std::vector<Sample> samples = dbsc_detail::sampleEnvelope(curve, tolerance);
+  StrokeMesh mesh;
+  std::vector<const Sample*> rows;
+  for (const Sample& s : samples)
+    if (s.envelope.valid) rows.push_back(&s);
+  if (rows.empty()) {
+    const Sample& big = dbsc_detail::largestDisk(samples);
+    const Vec2 c = big.disk.centre;
+    const int centre = addVertex(mesh, c, big.t, 0);
+    const int right = addVertex(mesh, c + Vec2{big.disk.radius, 0}, big.t, -1);
+    const int left = addVertex(mesh, c - Vec2{big.disk.radius, 0}, big.t, 0);
+    fan(mesh, big, centre, right, left, -1, 0, {0, 1}, tolerance);
+    fan(mesh, big, centre, left, right, 0, 1, {0, -1}, tolerance);
+    return mesh;
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Sample& s = *rows[i];
+    for (int j = 0; j < kColumns; ++j) {
+      const double u = -1 + 2.0 * j / (kColumns - 1);
+      const Vec2 side = u >= 0 ? s.envelope.left : s.envelope.right;
+      addVertex(mesh, s.disk.centre + std::abs(u) * (side - s.disk.centre), s.t, u);
+    }
+    if (i == 0) continue;
+    const int base = int(i - 1) * kColumns;
+    for (int j = 0; j + 1 < kColumns; ++j) {
+      const int a = base + j, b = base + kColumns + j, c = b + 1, d = a + 1;
+      addTriangle(mesh, a, c, b);
+      addTriangle(mesh, a, d, c);
+    }
+  }
+  mesh.stripVertices = int(mesh.positions.size());
+  const int lastRow = int(rows.size() - 1) * kColumns;
+  const Sample &first = *rows.front(), &last = *rows.back();
+  fan(mesh, last, lastRow + 2, lastRow + kColumns - 1, lastRow, 1, -1, last.disk.dcentre, tolerance);
+  fan(mesh, first, 2, 0, kColumns - 1, -1, 1, -1.0 * first.disk.dcentre, tolerance);
+  return mesh;
+}
+
+}  // namespace photic

@@ -1,0 +1,282 @@
+// The Bézier outline and the triangulation of disk B-spline curves (SPEC
+// §5.2, §5.3). Each test prints the numbers it checks.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "curves.h"
+#include "photic/dbsc/envelope.h"
+#include "photic/dbsc/outline.h"
+
+using namespace photic;
+using photic::test::samples;
+using photic::test::cross;
+using photic::test::kPi;
+using photic::test::straight;
+
+namespace {
+
+Vec2 bezierAt(const CubicBezier& b, double f) {
+  const double g = 1 - f;
+  return (g * g * g) * b.p0 + (3 * g * g * f) * b.p1 + (3 * g * f * f) * b.p2 + (f * f * f) * b.p3;
+}
+
+// Green's theorem on a closed cubic path, exact: ½∮(x dy - y dx) per segment
+// is (6 P0×P1 + 3 P0×P2 + P0×P3 + 3 P1×P2 + 3 P1×P3 + 6 P2×P3) / 20.
+double pathArea(const std::vector<CubicBezier>& path) {
+  double a = 0;
+  for (const CubicBezier& b : path)
+    a += (6 * cross(b.p0, b.p1) + 3 * cross(b.p0, b.p2) + cross(b.p0, b.p3) + 3 * cross(b.p1, b.p2) +
+          3 * cross(b.p1, b.p3) + 6 * cross(b.p2, b.p3)) / 20;
+  return a;
+}
+
+double distanceToSegment(Vec2 x, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double len2 = dot(ab, ab);
+  const double f = len2 > 0 ? std::clamp(dot(x - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return norm(x - (a + f * ab));
+}
+
+// Distance to the true boundary: the two envelope sides (dense polylines
+// from envelopeAt) and the outer halves of the end circles.
+struct Boundary {
+  std::vector<Vec2> left, right;
+  DiskPoint start, end;
+  explicit Boundary(const DiskBSpline& c, int count) {
+    const double a = startParameter(c), b = endParameter(c);
+    for (double t : samples(a, b, count)) {
+      const EnvelopePoint e = envelopeAt(c, t);
+      left.push_back(e.left);
+      right.push_back(e.right);
+    }
+    start = evaluate(c, a);
+    end = evaluate(c, b);
+  }
+  double distance(Vec2 x) const {
+    double d = 1e300;
+    for (const std::vector<Vec2>* side : {&left, &right})
+      for (std::size_t i = 0; i + 1 < side->size(); ++i)
+        d = std::min(d, distanceToSegment(x, (*side)[i], (*side)[i + 1]));
+    if (dot(x - end.centre, end.dcentre) >= 0) d = std::min(d, std::abs(norm(x - end.centre) - end.radius));
+    if (dot(x - start.centre, start.dcentre) <= 0) d = std::min(d, std::abs(norm(x - start.centre) - start.radius));
+    return d;
+  }
+};
+
+DiskBSpline uShape() {
+  DiskBSpline c;
+  c.degree = 3;
+  c.knots = {0, 0, 0, 0, 1.0 / 3, 2.0 / 3, 1, 1, 1, 1};
+  c.disks = {{{0, 0}, 0.8}, {{0, 8}, 0.8}, {{2, 11}, 1.0}, {{5, 11}, 0.6}, {{7, 8}, 0.9}, {{7, 0}, 0.7}};
+  return c;
+}
+
+bool closedAndContinuous(const std::vector<CubicBezier>& path) {
+  if (path.empty() || !(path.back().p3 == path.front().p0)) return false;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    if (!(path[i].p0 == path[i - 1].p3)) return false;
+  return true;
+}
+
+double meshArea(const StrokeMesh& m, double* smallest = nullptr) {
+  double total = 0, least = 1e300;
+  for (std::size_t i = 0; i + 2 < m.triangles.size(); i += 3) {
+    const Vec2 a = m.positions[std::size_t(m.triangles[i])], b = m.positions[std::size_t(m.triangles[i + 1])],
+               c = m.positions[std::size_t(m.triangles[i + 2])];
+    const double area = 0.5 * cross(b - a, c - a);
+    total += area;
+    least = std::min(least, area);
+  }
+  if (smallest) *smallest = least;
+  return total;
+}
+
+// Cells of a grid filled by the mesh (cell centre inside a triangle), then
+// 4-connected components of filled cells and of empty cells off the border.
+struct Topology {
+  int filledComponents = 0, holes = 0, filledCells = 0;
+};
+
+Topology rasterTopology(const StrokeMesh& m, int resolution) {
+  Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+  for (Vec2 p : m.positions) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  }
+  const double cell = std::max(hi.x - lo.x, hi.y - lo.y) / resolution;
+  lo = lo - Vec2{2 * cell, 2 * cell};
+  const int w = int((hi.x - lo.x) / cell) + 3, h = int((hi.y - lo.y) / cell) + 3;
+  std::vector<char> filled(std::size_t(w * h), 0);
+  for (std::size_t i = 0; i + 2 < m.triangles.size(); i += 3) {
+    const Vec2 v[3] = {m.positions[std::size_t(m.triangles[i])], m.positions[std::size_t(m.triangles[i + 1])],
+                       m.positions[std::size_t(m.triangles[i + 2])]};
+    const int x0 = int((std::min({v[0].x, v[1].x, v[2].x}) - lo.x) / cell),
+              x1 = int((std::max({v[0].x, v[1].x, v[2].x}) - lo.x) / cell),
+              y0 = int((std::min({v[0].y, v[1].y, v[2].y}) - lo.y) / cell),
+              y1 = int((std::max({v[0].y, v[1].y, v[2].y}) - lo.y) / cell);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const Vec2 p = lo + Vec2{(x + 0.5) * cell, (y + 0.5) * cell};
+        const double e0 = cross(v[1] - v[0], p - v[0]), e1 = cross(v[2] - v[1], p - v[1]),
+                     e2 = cross(v[0] - v[2], p - v[2]);
+        if ((e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0)) filled[std::size_t(y * w + x)] = 1;
+      }
+  }
+  Topology out;
+  std::vector<char> seen(filled.size(), 0);
+  for (int start = 0; start < w * h; ++start) {
+    if (seen[std::size_t(start)]) continue;
+    const char kind = filled[std::size_t(start)];
+    bool border = false;
+    std::vector<int> stack{start};
+    seen[std::size_t(start)] = 1;
+    while (!stack.empty()) {
+      const int k = stack.back();
+      stack.pop_back();
+      const int x = k % w, y = k / w;
+      out.filledCells += kind;
+      if (x == 0 || y == 0 || x == w - 1 || y == h - 1) border = true;
+      const int next[4][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}};
+      for (const auto& n : next) {
+        if (n[0] < 0 || n[1] < 0 || n[0] >= w || n[1] >= h) continue;
+        const int q = n[1] * w + n[0];
+        if (!seen[std::size_t(q)] && filled[std::size_t(q)] == kind) {
+          seen[std::size_t(q)] = 1;
+          stack.push_back(q);
+        }
+      }
+    }
+    if (kind) ++out.filledComponents;
+    else if (!border) ++out.holes;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(DbscBezierOutline, PointsLieOnTheBoundaryAndCountsGrow) {
+  const DiskBSpline c = test::sampleCurve();
+  const Boundary boundary(c, 8001);
+  std::size_t previous = 0;
+  for (double tol : {1e-1, 1e-2, 1e-3}) {
+    const std::vector<CubicBezier> path = outlineBeziers(c, tol);
+    double worst = 0;
+    for (const CubicBezier& b : path)
+      for (int k = 0; k <= 8; ++k) worst = std::max(worst, boundary.distance(bezierAt(b, k / 8.0)));
+    std::printf("sample curve Bézier outline, tolerance %.0e: %zu segments, max distance of 9 points per segment to "
+                "the boundary %.3e, closed %d\n", tol, path.size(), worst, int(closedAndContinuous(path)));
+    EXPECT_LT(worst, tol);
+    EXPECT_GT(path.size(), previous);
+    EXPECT_TRUE(closedAndContinuous(path));
+    EXPECT_GT(pathArea(path), 0);  // outline()'s turning sense
+    previous = path.size();
+  }
+}
+
+TEST(DbscBezierOutline, StraightTubeAreaConverges) {
+  const double r = 0.75, L = 10;
+  const DiskBSpline c = straight(L, {r, r, r, r, r, r});
+  const double exact = 2 * r * L + kPi * r * r;
+  double previous = 1e9;
+  for (double tol : {1e-3, 1e-4, 1e-5, 1e-6}) {
+    const std::vector<CubicBezier> path = outlineBeziers(c, tol);
+    const double error = std::abs(pathArea(path) - exact);
+    std::printf("straight tube r = %.2f L = %.0f, tolerance %.0e: %zu Béziers, area error %.3e (bound 2 pi r tol = "
+                "%.3e)\n", r, L, tol, path.size(), error, 2 * kPi * r * tol);
+    EXPECT_LT(error, previous);
+    EXPECT_LT(error, 2 * kPi * r * tol);
+    EXPECT_TRUE(closedAndContinuous(path));
+    previous = error;
+  }
+}
+
+TEST(DbscBezierOutline, GapsAndDegenerateCurvesStayClosed) {
+  for (const std::vector<double>& radii :
+       {std::vector<double>{0.5, 0.5, 0.5, 4, 4, 4, 4}, std::vector<double>{4, 4, 4, 0.5, 0.5, 0.5, 0.5}}) {
+    const std::vector<CubicBezier> path = outlineBeziers(straight(6, radii), 1e-3);
+    bool finite = true;
+    for (const CubicBezier& b : path)
+      for (Vec2 p : {b.p0, b.p1, b.p2, b.p3}) finite = finite && std::isfinite(p.x) && std::isfinite(p.y);
+    std::printf("radii %.1f -> %.1f: %zu Béziers, area %.4f, closed %d\n", radii.front(), radii.back(), path.size(),
+                pathArea(path), int(closedAndContinuous(path)));
+    EXPECT_TRUE(finite);
+    EXPECT_TRUE(closedAndContinuous(path));
+  }
+  // A single point with radius 2: no envelope anywhere, the circle.
+  DiskBSpline dot = straight(0, {2, 2, 2, 2});
+  const std::vector<CubicBezier> circle = outlineBeziers(dot, 1e-4);
+  std::printf("point disk r = 2: %zu Béziers, area error %.3e\n", circle.size(), std::abs(pathArea(circle) - 4 * kPi));
+  EXPECT_TRUE(closedAndContinuous(circle));
+  EXPECT_NEAR(pathArea(circle), 4 * kPi, 1e-3);
+  const std::vector<CubicBezier> a = outlineBeziers(test::sampleCurve(), 1e-2),
+                                 b = outlineBeziers(test::sampleCurve(), 1e-2);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(a[i].p1 == b[i].p1 && a[i].p2 == b[i].p2);
+  EXPECT_THROW(outlineBeziers(test::sampleCurve(), 0), ParameterError);
+}
+
+TEST(DbscTriangulate, StraightTubeAreaConverges) {
+  const double r = 0.75, L = 10;
+  const DiskBSpline c = straight(L, {r, r, r, r, r, r});
+  const double exact = 2 * r * L + kPi * r * r;
+  double previous = 1e9;
+  for (double tol : {1e-1, 1e-2, 1e-3, 1e-4}) {
+    const StrokeMesh m = triangulate(c, tol);
+    double smallest = 0;
+    const double error = std::abs(meshArea(m, &smallest) - exact);
+    std::printf("straight tube triangulation, tolerance %.0e: %zu vertices, %zu triangles, area error %.3e (bound "
+                "2 pi r tol = %.3e), smallest signed triangle area %.2e\n", tol, m.positions.size(),
+                m.triangles.size() / 3, error, 2 * kPi * r * tol, smallest);
+    EXPECT_LT(error, previous);
+    EXPECT_LT(error, 2 * kPi * r * tol);
+    EXPECT_GT(smallest, 0);
+    previous = error;
+  }
+}
+
+TEST(DbscTriangulate, StripCoordinatesMapBack) {
+  for (const DiskBSpline& c : {test::sampleCurve(), uShape()}) {
+    const StrokeMesh m = triangulate(c, 1e-3);
+    ASSERT_EQ(m.positions.size(), m.tu.size());
+    double worst = 0, worstCap = 0;
+    for (int i = 0; i < int(m.positions.size()); ++i) {
+      const Vec2 tu = m.tu[std::size_t(i)], x = m.positions[std::size_t(i)];
+      if (i < m.stripVertices) {
+        worst = std::max(worst, norm(interiorPoint(c, tu.x, tu.y) - x));
+      } else {  // cap vertex: on the end circle at t
+        const DiskPoint p = evaluate(c, tu.x);
+        worstCap = std::max(worstCap, std::abs(norm(x - p.centre) - p.radius));
+      }
+      EXPECT_LE(std::abs(tu.y), 1.0);
+    }
+    std::printf("(t, u) of %d strip vertices: max |interiorPoint(t, u) - position| = %.2e; %zu cap vertices: max "
+                "||x - c| - r| = %.2e\n", m.stripVertices, worst, m.positions.size() - std::size_t(m.stripVertices),
+                worstCap);
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_LT(worstCap, 1e-9);
+  }
+}
+
+TEST(DbscTriangulate, OneComponentNoHole) {
+  struct Case {
+    const char* name;
+    DiskBSpline curve;
+  };
+  for (const Case& k : {Case{"sample curve", test::sampleCurve()}, Case{"U shape", uShape()},
+                        Case{"straight tube", straight(10, {0.75, 0.75, 0.75, 0.75, 0.75, 0.75})}}) {
+    const StrokeMesh m = triangulate(k.curve, 1e-3);
+    double smallest = 0;
+    const double area = meshArea(m, &smallest);
+    const Topology top = rasterTopology(m, 400);
+    std::printf("%-13s: %zu triangles, area %.4f, smallest signed triangle area %.2e, raster 400: %d filled cells, "
+                "%d filled components, %d holes\n", k.name, m.triangles.size() / 3, area, smallest, top.filledCells,
+                top.filledComponents, top.holes);
+    EXPECT_EQ(top.filledComponents, 1);
+    EXPECT_EQ(top.holes, 0);
+    EXPECT_GT(smallest, 0);
+  }
+}

@@ -11,10 +11,7 @@
 #include "photic/dbsc/envelope.h"
 
 using namespace photic;
-using photic::test::samples;
-using photic::test::cross;
-using photic::test::kPi;
-using photic::test::straight;
+using namespace photic::test;
 
 namespace {
 

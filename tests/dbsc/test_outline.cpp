@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <cstdio>
 #include <vector>
 
@@ -12,10 +13,7 @@
 #include "photic/dbsc/outline.h"
 
 using namespace photic;
-using photic::test::samples;
-using photic::test::cross;
-using photic::test::kPi;
-using photic::test::straight;
+using namespace photic::test;
 
 namespace {
 
@@ -177,21 +175,32 @@ TEST(DbscBezierOutline, PointsLieOnTheBoundaryAndCountsGrow) {
   }
 }
 
-TEST(DbscBezierOutline, StraightTubeAreaConverges) {
+// A straight tube of radius r and length L: the area `areaAt(curve, tol)`
+// measures approaches 2rL + πr² as the tolerance shrinks, its error
+// decreasing and under 2πr·tol (the boundary within tol all round).
+template <class AreaAt>
+void expectTubeAreaConverges(const char* what, std::initializer_list<double> tolerances, AreaAt areaAt) {
   const double r = 0.75, L = 10;
   const DiskBSpline c = straight(L, {r, r, r, r, r, r});
   const double exact = 2 * r * L + kPi * r * r;
   double previous = 1e9;
-  for (double tol : {1e-3, 1e-4, 1e-5, 1e-6}) {
-    const std::vector<CubicBezier> path = outlineBeziers(c, tol);
-    const double error = std::abs(pathArea(path) - exact);
-    std::printf("straight tube r = %.2f L = %.0f, tolerance %.0e: %zu Béziers, area error %.3e (bound 2 pi r tol = "
-                "%.3e)\n", r, L, tol, path.size(), error, 2 * kPi * r * tol);
+  for (double tol : tolerances) {
+    const double error = std::abs(areaAt(c, tol) - exact);
+    std::printf("%s, straight tube r = %.2f L = %.0f, tolerance %.0e: area error %.3e (bound 2 pi r tol = %.3e)\n",
+                what, r, L, tol, error, 2 * kPi * r * tol);
     EXPECT_LT(error, previous);
     EXPECT_LT(error, 2 * kPi * r * tol);
-    EXPECT_TRUE(closedAndContinuous(path));
     previous = error;
   }
+}
+
+TEST(DbscBezierOutline, StraightTubeAreaConverges) {
+  expectTubeAreaConverges("Bézier outline", {1e-3, 1e-4, 1e-5, 1e-6}, [](const DiskBSpline& c, double tol) {
+    const std::vector<CubicBezier> path = outlineBeziers(c, tol);
+    std::printf("  %zu Béziers\n", path.size());
+    EXPECT_TRUE(closedAndContinuous(path));
+    return pathArea(path);
+  });
 }
 
 TEST(DbscBezierOutline, GapsAndDegenerateCurvesStayClosed) {
@@ -220,22 +229,15 @@ TEST(DbscBezierOutline, GapsAndDegenerateCurvesStayClosed) {
 }
 
 TEST(DbscTriangulate, StraightTubeAreaConverges) {
-  const double r = 0.75, L = 10;
-  const DiskBSpline c = straight(L, {r, r, r, r, r, r});
-  const double exact = 2 * r * L + kPi * r * r;
-  double previous = 1e9;
-  for (double tol : {1e-1, 1e-2, 1e-3, 1e-4}) {
+  expectTubeAreaConverges("triangulation", {1e-1, 1e-2, 1e-3, 1e-4}, [](const DiskBSpline& c, double tol) {
     const StrokeMesh m = triangulate(c, tol);
     double smallest = 0;
-    const double error = std::abs(meshArea(m, &smallest) - exact);
-    std::printf("straight tube triangulation, tolerance %.0e: %zu vertices, %zu triangles, area error %.3e (bound "
-                "2 pi r tol = %.3e), smallest signed triangle area %.2e\n", tol, m.positions.size(),
-                m.triangles.size() / 3, error, 2 * kPi * r * tol, smallest);
-    EXPECT_LT(error, previous);
-    EXPECT_LT(error, 2 * kPi * r * tol);
+    const double area = meshArea(m, &smallest);
+    std::printf("  %zu vertices, %zu triangles, smallest signed triangle area %.2e\n", m.positions.size(),
+                m.triangles.size() / 3, smallest);
     EXPECT_GT(smallest, 0);
-    previous = error;
-  }
+    return area;
+  });
 }
 
 TEST(DbscTriangulate, StripCoordinatesMapBack) {

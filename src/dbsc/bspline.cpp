@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "control_points.h"
 
@@ -98,66 +99,100 @@ BasisValues basisFunctions(const std::vector<double>& U, int p, double t) {
   return out;
 }
 
-BasisDerivatives basisDerivatives(const std::vector<double>& U, int p, double t, int order) {
-  BasisDerivatives out;
-  out.span = findSpan(U, p, t);
+namespace {
+
+// A2.3 on caller-provided scratch, so evaluation on the hot path allocates
+// nothing: ndu (p+1)², a 2(p+1), left and right p+1 each; derivatives
+// (order+1)(p+1), row k the k-th derivatives. Returns the span.
+int basisDerivativesInto(const std::vector<double>& U, int p, double t, int order, double* ndu, double* a,
+                         double* left, double* right, double* derivatives) {
+  const int span = findSpan(U, p, t);
   t = std::clamp(t, U[p], U[U.size() - p - 1]);
-  const int i = out.span, n = std::min(order, p);
+  const int i = span, n = std::min(order, p), w = p + 1;
+  auto N = [&](int r, int c) -> double& { return ndu[r * w + c]; };
+  auto A = [&](int r, int c) -> double& { return a[r * w + c]; };
   // ndu: basis values (upper triangle) and knot differences (lower), as A2.3.
-  std::vector<std::vector<double>> ndu(p + 1, std::vector<double>(p + 1, 0.0)), a(2, std::vector<double>(p + 1));
-  std::vector<double> left(p + 1), right(p + 1);
-  ndu[0][0] = 1.0;
+  std::fill(ndu, ndu + w * w, 0.0);
+  N(0, 0) = 1.0;
   for (int j = 1; j <= p; ++j) {
     left[j] = t - U[i + 1 - j];
     right[j] = U[i + j] - t;
     double saved = 0.0;
     for (int r = 0; r < j; ++r) {
-      ndu[j][r] = right[r + 1] + left[j - r];
-      const double temp = ndu[r][j - 1] / ndu[j][r];
-      ndu[r][j] = saved + right[r + 1] * temp;
+      N(j, r) = right[r + 1] + left[j - r];
+      const double temp = N(r, j - 1) / N(j, r);
+      N(r, j) = saved + right[r + 1] * temp;
       saved = left[j - r] * temp;
     }
-    ndu[j][j] = saved;
+    N(j, j) = saved;
   }
-  out.derivatives.assign(std::max(order, 0) + 1, std::vector<double>(p + 1, 0.0));
-  for (int j = 0; j <= p; ++j) out.derivatives[0][j] = ndu[j][p];
+  std::fill(derivatives, derivatives + (std::max(order, 0) + 1) * w, 0.0);
+  for (int j = 0; j <= p; ++j) derivatives[j] = N(j, p);
   for (int r = 0; r <= p; ++r) {
     int s1 = 0, s2 = 1;
-    a[0][0] = 1.0;
+    A(0, 0) = 1.0;
     for (int k = 1; k <= n; ++k) {
       double d = 0.0;
       const int rk = r - k, pk = p - k;
       if (r >= k) {
-        a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
-        d = a[s2][0] * ndu[rk][pk];
+        A(s2, 0) = A(s1, 0) / N(pk + 1, rk);
+        d = A(s2, 0) * N(rk, pk);
       }
       const int j1 = rk >= -1 ? 1 : -rk, j2 = r - 1 <= pk ? k - 1 : p - r;
       for (int j = j1; j <= j2; ++j) {
-        a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
-        d += a[s2][j] * ndu[rk + j][pk];
+        A(s2, j) = (A(s1, j) - A(s1, j - 1)) / N(pk + 1, rk + j);
+        d += A(s2, j) * N(rk + j, pk);
       }
       if (r <= pk) {
-        a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
-        d += a[s2][k] * ndu[r][pk];
+        A(s2, k) = -A(s1, k - 1) / N(pk + 1, r);
+        d += A(s2, k) * N(r, pk);
       }
-      out.derivatives[k][r] = d;
+      derivatives[k * w + r] = d;
       std::swap(s1, s2);
     }
   }
   double factor = p;  // p! / (p - k)!
   for (int k = 1; k <= n; ++k) {
-    for (double& v : out.derivatives[k]) v *= factor;
+    for (int j = 0; j <= p; ++j) derivatives[k * w + j] *= factor;
     factor *= p - k;
   }
+  return span;
+}
+
+// Degrees up to this evaluate on the stack.
+constexpr int kStackDegree = 7;
+
+}  // namespace
+
+BasisDerivatives basisDerivatives(const std::vector<double>& U, int p, double t, int order) {
+  const int w = p + 1, rows = std::max(order, 0) + 1;
+  std::vector<double> ndu(static_cast<std::size_t>(w * w)), a(static_cast<std::size_t>(2 * w)),
+      left(static_cast<std::size_t>(w)), right(static_cast<std::size_t>(w)), flat(static_cast<std::size_t>(rows * w));
+  BasisDerivatives out;
+  out.span = basisDerivativesInto(U, p, t, order, ndu.data(), a.data(), left.data(), right.data(), flat.data());
+  out.derivatives.resize(std::size_t(rows));
+  for (int k = 0; k < rows; ++k) out.derivatives[std::size_t(k)].assign(flat.begin() + k * w, flat.begin() + (k + 1) * w);
   return out;
 }
 
 DiskPoint dbsc_detail::evaluateValid(const DiskBSpline& curve, double t) {
-  const int p = curve.degree;
-  const BasisDerivatives b = basisDerivatives(curve.knots, p, t, 2);
+  const int p = curve.degree, w = p + 1;
+  constexpr int kw = kStackDegree + 1;
+  double ndu[kw * kw], a[2 * kw], left[kw], right[kw], stackDerivatives[3 * kw];
+  std::vector<double> heap;  // only for degrees above kStackDegree
+  double* derivatives = stackDerivatives;
+  int span = 0;
+  if (p <= kStackDegree) {
+    span = basisDerivativesInto(curve.knots, p, t, 2, ndu, a, left, right, derivatives);
+  } else {
+    heap.resize(std::size_t(w * w + 2 * w + 2 * w + 3 * w));
+    double* h = heap.data();
+    derivatives = h + w * w + 4 * w;
+    span = basisDerivativesInto(curve.knots, p, t, 2, h, h + w * w, h + w * w + 2 * w, h + w * w + 3 * w, derivatives);
+  }
   Vec3 d[3];
   for (int k = 0; k <= 2; ++k)
-    for (int j = 0; j <= p; ++j) d[k] += b.derivatives[k][j] * lift(curve.disks[b.span - p + j]);
+    for (int j = 0; j <= p; ++j) d[k] += derivatives[k * w + j] * lift(curve.disks[std::size_t(span - p + j)]);
   DiskPoint out;
   out.centre = {d[0].x, d[0].y};
   out.dcentre = {d[1].x, d[1].y};

@@ -110,20 +110,28 @@ namespace {
 using dbsc_detail::appendArc;
 
 // Drops vertices strictly inside a sampled disk (not on the union's
-// boundary) and repeated vertices.
+// boundary) and repeated vertices. Only disks whose centre lies within the
+// largest radius of the vertex in x can hold it: the disks sorted by centre
+// x, each vertex tests that window (linear in the samples for a stroke much
+// longer than it is wide, instead of every vertex against every disk).
 std::vector<Vec2> keepBoundary(const std::vector<Vec2>& polygon, const std::vector<Sample>& samples) {
-  double scale = 1;
-  for (const Sample& s : samples) scale = std::max(scale, s.disk.radius);
-  const double eps = 1e-9 * scale;
+  double largest = 0;
+  for (const Sample& s : samples) largest = std::max(largest, s.disk.radius);
+  const double eps = 1e-9 * std::max(1.0, largest);
+  std::vector<const DiskPoint*> byX;
+  byX.reserve(samples.size());
+  for (const Sample& s : samples) byX.push_back(&s.disk);
+  std::sort(byX.begin(), byX.end(), [](const DiskPoint* a, const DiskPoint* b) { return a->centre.x < b->centre.x; });
+  auto strictlyInsideOne = [&](Vec2 x) {
+    auto it = std::lower_bound(byX.begin(), byX.end(), x.x - largest,
+                               [](const DiskPoint* d, double v) { return d->centre.x < v; });
+    for (; it != byX.end() && (*it)->centre.x <= x.x + largest; ++it)
+      if (norm(x - (*it)->centre) < (*it)->radius - eps) return true;
+    return false;
+  };
   std::vector<Vec2> out;
   for (Vec2 x : polygon) {
-    bool inside = false;
-    for (const Sample& s : samples)
-      if (norm(x - s.disk.centre) < s.disk.radius - eps) {
-        inside = true;
-        break;
-      }
-    if (inside) continue;
+    if (strictlyInsideOne(x)) continue;
     if (!out.empty() && norm(x - out.back()) <= eps) continue;
     out.push_back(x);
   }

@@ -2,6 +2,7 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 #include "photic/dbsc/bspline.h"
@@ -30,10 +31,11 @@ inline DiskBSpline curveWithKnot(int k) {
   c.knots = {0, 0, 0, 0, 1};
   for (int i = 0; i < k; ++i) c.knots.push_back(2);
   for (double u : {3.0, 4.0, 4.0, 4.0, 4.0}) c.knots.push_back(u);
-  const Disk pool[] = {{{0, 0}, 0.5}, {{1, 2.5}, 0.9}, {{3, 3}, 0.4}, {{4.5, 0.5}, 1.1}, {{6, -1}, 0.7},
-                       {{7.5, 1}, 0.3}, {{9, 3}, 1.0}, {{11, 2}, 0.6}};
+  // 6 + k control disks (knots: 10 + k, degree 3), k at most 3.
+  const std::vector<Disk> pool = {{{0, 0}, 0.5}, {{1, 2.5}, 0.9}, {{3, 3}, 0.4}, {{4.5, 0.5}, 1.1}, {{6, -1}, 0.7},
+                                  {{7.5, 1}, 0.3}, {{9, 3}, 1.0}, {{11, 2}, 0.6}, {{12.5, 0.5}, 0.8}};
   const std::size_t n = c.knots.size() - 4;
-  c.disks.assign(pool, pool + n);
+  c.disks.assign(pool.begin(), pool.begin() + std::ptrdiff_t(std::min(n, pool.size())));
   return c;
 }
 

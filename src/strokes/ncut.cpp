@@ -116,18 +116,28 @@ ComponentEigenpairs denseEigenpairs(const SparseMatrix& N, int nev) {
   return out;
 }
 
+// What Spectra asks of an operator on N (its scalar type and size), for the
+// two modes' operators below.
+class OperatorOnN {
+ public:
+  using Scalar = double;
+  explicit OperatorOnN(const SparseMatrix& N) : N_(N) {}
+  Eigen::Index rows() const { return N_.rows(); }
+  Eigen::Index cols() const { return N_.cols(); }
+
+ protected:
+  const SparseMatrix& N_;
+};
+
 // (N − σ I)^{-1} for Spectra's shift-invert mode, σ just above N's largest
 // eigenvalue 1: σ I − N is then positive definite, so a sparse LDLᵀ (AMD
 // ordering) factors it, and the eigenvalues nearest 1 — the clustered ones
 // that plain Lanczos converges on slowly — become the well separated
 // largest 1/(λ − σ). The solves, most of the time, run in supernodes
 // (supernodal_ldlt.h).
-class ShiftInvert {
+class ShiftInvert : public OperatorOnN {
  public:
-  using Scalar = double;
-  explicit ShiftInvert(const SparseMatrix& N) : N_(N) {}
-  Eigen::Index rows() const { return N_.rows(); }
-  Eigen::Index cols() const { return N_.cols(); }
+  using OperatorOnN::OperatorOnN;
   void set_shift(double sigma) {
     SparseMatrix identity(N_.rows(), N_.cols());
     identity.setIdentity();
@@ -139,19 +149,15 @@ class ShiftInvert {
   }
 
  private:
-  const SparseMatrix& N_;
   detail::SupernodalLdlt factor_;
 };
 
 // N x for Spectra's plain mode: each entry of y is a row of N dotted with x
 // (N is symmetric, so a compressed column is a row), in fixed blocks of rows
 // across threads: one sum per entry, in one order, whatever the thread count.
-class NormalizedAdjacencyProduct {
+class NormalizedAdjacencyProduct : public OperatorOnN {
  public:
-  using Scalar = double;
-  explicit NormalizedAdjacencyProduct(const SparseMatrix& N) : N_(N) {}
-  Eigen::Index rows() const { return N_.rows(); }
-  Eigen::Index cols() const { return N_.cols(); }
+  using OperatorOnN::OperatorOnN;
   void perform_op(const double* x, double* y) const {
     const int* outer = N_.outerIndexPtr();
     const int* inner = N_.innerIndexPtr();
@@ -169,7 +175,6 @@ class NormalizedAdjacencyProduct {
 
  private:
   static constexpr std::size_t kRowBlock = 256;
-  const SparseMatrix& N_;
 };
 
 // A fixed start vector: ones (close to the leading D^{1/2}·1) plus a hashed

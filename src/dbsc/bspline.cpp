@@ -7,13 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "../core/number_text.h"
 #include "control_points.h"
 
 namespace photic {
 
 using dbsc_detail::drop;
 using dbsc_detail::lift;
-using dbsc_detail::number;
+using detail::numberText;
 
 namespace {
 
@@ -40,19 +41,19 @@ void validate(const DiskBSpline& curve) {
     const Disk& d = curve.disks[i];
     if (!std::isfinite(d.centre.x) || !std::isfinite(d.centre.y) || !std::isfinite(d.radius))
       fail("non-finite value at control disk " + std::to_string(i));
-    if (d.radius < 0) fail("negative radius " + number(d.radius) + " at control disk " + std::to_string(i));
+    if (d.radius < 0) fail("negative radius " + numberText(d.radius) + " at control disk " + std::to_string(i));
   }
   for (std::size_t i = 0; i < U.size(); ++i) {
     if (!std::isfinite(U[i])) fail("non-finite knot at index " + std::to_string(i));
     if (i > 0 && U[i] < U[i - 1])
-      fail("knots must be non-decreasing, knot " + std::to_string(i) + " = " + number(U[i]) + " < " + number(U[i - 1]));
+      fail("knots must be non-decreasing, knot " + std::to_string(i) + " = " + numberText(U[i]) + " < " + numberText(U[i - 1]));
   }
-  if (!(U[p] < U[n])) fail("empty parameter range [" + number(U[p]) + ", " + number(U[n]) + "]");
+  if (!(U[p] < U[n])) fail("empty parameter range [" + numberText(U[p]) + ", " + numberText(U[n]) + "]");
   if (multiplicity(U, U[0]) != p + 1 || multiplicity(U, U.back()) != p + 1)
     fail("knots must be clamped: the first and last degree+1 = " + std::to_string(p + 1) + " knots equal");
   for (int i = p + 1; i < n; ++i)
     if (multiplicity(U, U[i]) > p)
-      fail("interior knot " + number(U[i]) + " repeated more than degree = " + std::to_string(p) + " times");
+      fail("interior knot " + numberText(U[i]) + " repeated more than degree = " + std::to_string(p) + " times");
 }
 
 double startParameter(const DiskBSpline& curve) { return curve.knots.at(std::size_t(curve.degree)); }
@@ -213,11 +214,11 @@ DiskBSpline insertKnot(const DiskBSpline& curve, double t, int times) {
   const int p = curve.degree, n = int(curve.disks.size()) - 1;  // n: last index, as the book
   const std::vector<double>& UP = curve.knots;
   if (!(t > startParameter(curve) && t < endParameter(curve)))
-    fail("knot insertion needs a < t < b, got t = " + number(t));
+    fail("knot insertion needs a < t < b, got t = " + numberText(t));
   if (times < 0) fail("knot insertion count must be non-negative, got " + std::to_string(times));
   const int s = multiplicity(UP, t), r = times;
   if (r + s > p)
-    fail("inserting " + number(t) + " " + std::to_string(r) + " times would give multiplicity " +
+    fail("inserting " + numberText(t) + " " + std::to_string(r) + " times would give multiplicity " +
          std::to_string(r + s) + " > degree " + std::to_string(p));
   if (r == 0) return curve;
   const int k = findSpan(UP, p, t), mp = n + p + 1;
@@ -246,7 +247,7 @@ DiskBSpline insertKnot(const DiskBSpline& curve, double t, int times) {
 
 DiskBSpline scaleRadii(const DiskBSpline& curve, double factor) {
   if (!(factor >= 0) || !std::isfinite(factor))
-    fail("radius scale factor must be finite and non-negative, got " + number(factor));
+    fail("radius scale factor must be finite and non-negative, got " + numberText(factor));
   DiskBSpline out = curve;
   for (Disk& d : out.disks) d.radius *= factor;
   return out;

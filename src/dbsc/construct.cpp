@@ -9,12 +9,13 @@
 #include <cmath>
 #include <string>
 
+#include "../core/number_text.h"
 #include "control_points.h"
 #include "photic/dbsc/bspline.h"
 
 namespace photic {
 
-using dbsc_detail::number;
+using detail::numberText;
 
 namespace {
 
@@ -29,7 +30,7 @@ void checkData(const std::vector<Vec2>& points, const std::vector<double>& radii
   for (std::size_t k = 0; k < points.size(); ++k) {
     if (!std::isfinite(points[k].x) || !std::isfinite(points[k].y) || !std::isfinite(radii[k]))
       fail("non-finite value at data point " + std::to_string(k));
-    if (radii[k] < 0) fail("negative radius " + number(radii[k]) + " at data point " + std::to_string(k));
+    if (radii[k] < 0) fail("negative radius " + numberText(radii[k]) + " at data point " + std::to_string(k));
   }
 }
 
@@ -64,7 +65,7 @@ DiskBSpline finish(int degree, std::vector<double> knots, const std::vector<Vec3
     double& r = out.disks[i].radius;
     if (r < 0 && r > -1e-12 * radiusScale) r = 0;
     if (r < 0)
-      fail("the fitted curve needs a negative control radius " + number(r) + " at control disk " + std::to_string(i) +
+      fail("the fitted curve needs a negative control radius " + numberText(r) + " at control disk " + std::to_string(i) +
            " (radii vary too fast for the point spacing)");
   }
   validate(out);

@@ -1,8 +1,6 @@
 // Control disks as points (x, y, r) of R³ (SPEC §5.1): every algorithm of the
 // NURBS Book then applies to the centre and the radius at once.
 #pragma once
-#include <sstream>
-#include <string>
 #include <vector>
 
 #include "photic/core/vec.h"
@@ -13,13 +11,6 @@ namespace photic::dbsc_detail {
 // evaluate() without validate(), for callers that validated once and then
 // evaluate many times (the outline).
 DiskPoint evaluateValid(const DiskBSpline& curve, double t);
-
-// A number as error messages show it (shortest of 6 significant digits).
-inline std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 inline Vec3 lift(const Disk& d) { return {d.centre.x, d.centre.y, d.radius}; }
 inline Disk drop(Vec3 v) { return {{v.x, v.y}, v.z}; }

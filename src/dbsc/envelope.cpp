@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 
+#include "../core/number_text.h"
 #include "control_points.h"
 #include "envelope_samples.h"
 
@@ -166,11 +166,9 @@ namespace dbsc_detail {
 
 void checkTolerance(const char* what, const DiskBSpline& curve, double tolerance) {
   validate(curve);
-  if (!(tolerance > 0) || !std::isfinite(tolerance)) {
-    std::ostringstream s;
-    s << "disk B-spline " << what << ": tolerance must be positive and finite, got " << tolerance;
-    throw ParameterError(s.str());
-  }
+  if (!(tolerance > 0) || !std::isfinite(tolerance))
+    throw ParameterError(std::string("disk B-spline ") + what + ": tolerance must be positive and finite, got " +
+                         detail::numberText(tolerance));
 }
 
 const Sample& largestDisk(const std::vector<Sample>& samples) {

@@ -140,7 +140,7 @@ void validateStrokeParameters(const StrokeParameters& p) {
   detail::requireNonNegative(p.perturbation, "perturbation");
   detail::requireNonNegative(p.minLength, "min length");
   require(p.sketchyRounds >= 1 && p.sketchyRounds <= 16, "sketchy rounds must be in 1..16");
-  require(p.opacity >= 0 && p.opacity <= 1, "opacity must be in [0, 1] (got " + detail::strokesNumber(p.opacity) + ")");
+  require(p.opacity >= 0 && p.opacity <= 1, "opacity must be in [0, 1] (got " + detail::numberText(p.opacity) + ")");
   require(p.breakWindow >= 1, "break window must be >= 1");
   require(std::isfinite(p.breakAngleDegrees) && p.breakAngleDegrees > 0 && p.breakAngleDegrees < 180,
           "break angle must be in (0, 180) degrees");

@@ -20,7 +20,7 @@ namespace photic {
 // valid is false where s <= F² (also where c' = 0): the radius changes at
 // least as fast as the centre moves, so the circle of t lies in the union of
 // its neighbours and contributes no envelope point; left and right are then
-// the centre c(t), as a finite placeholder.
+// the centre c(t), finite, so no caller meets a NaN.
 struct EnvelopePoint {
   Vec2 left, right;
   bool valid = false;

@@ -153,13 +153,16 @@ EnvelopePoint envelopeAt(const DiskPoint& p) {
 
 EnvelopePoint envelopeAt(const DiskBSpline& curve, double t) { return envelopeAt(evaluate(curve, t)); }
 
-Vec2 interiorPoint(const DiskBSpline& curve, double t, double u) {
-  const DiskPoint p = evaluate(curve, t);
-  const EnvelopePoint e = envelopeAt(p);
+Vec2 dbsc_detail::interiorPoint(const DiskPoint& p, const EnvelopePoint& e, double u) {
   if (!e.valid) return p.centre;
   u = std::clamp(u, -1.0, 1.0);
   const Vec2 side = u >= 0 ? e.left : e.right;
   return p.centre + std::abs(u) * (side - p.centre);
+}
+
+Vec2 interiorPoint(const DiskBSpline& curve, double t, double u) {
+  const DiskPoint p = evaluate(curve, t);
+  return dbsc_detail::interiorPoint(p, envelopeAt(p), u);
 }
 
 namespace dbsc_detail {

@@ -19,6 +19,10 @@ struct Sample {
 
 Sample sampleAt(const DiskBSpline& curve, double t);
 
+// SPEC §5.3's interior point from an evaluated disk and its envelope (the
+// centre where the envelope is not valid); u clamped to [-1, 1].
+Vec2 interiorPoint(const DiskPoint& disk, const EnvelopePoint& envelope, double u);
+
 // validate() and a positive finite tolerance, else ParameterError naming `what`.
 void checkTolerance(const char* what, const DiskBSpline& curve, double tolerance);
 

@@ -61,15 +61,18 @@ void hermite(const DiskBSpline& curve, const SidePoint& a, const SidePoint& b, b
   const double h = b.t - a.t;
   const CubicBezier z{a.x, a.x + (h / 3) * a.dx, b.x - (h / 3) * b.dx, b.x};
   bool fits = true;
+  SidePoint mid;  // k = 4, kept for the halving
+  bool haveMid = false;
   for (int k = 1; k < 8 && fits; ++k) {
     const SidePoint m = sidePoint(curve, a.t + h * k / 8, left);
+    if (k == 4) mid = m, haveMid = true;
     fits = m.valid && norm(bezierAt(z, k / 8.0) - m.x) <= tolerance;
   }
   if (fits) {
     out.push_back(z);
     return;
   }
-  const SidePoint mid = sidePoint(curve, a.t + 0.5 * h, left);
+  if (!haveMid) mid = sidePoint(curve, a.t + 0.5 * h, left);
   if (depth >= kMaxDepth || !mid.valid) {
     out.push_back(straightSegment(a.x, b.x));
     return;

@@ -1,7 +1,5 @@
 // Triangulation of a disk B-spline curve's region over its (t, u)
 // parameterisation (SPEC §5.3): a strip along t, fans at the round caps.
-#include <cmath>
-
 #include "envelope_samples.h"
 #include "photic/dbsc/envelope.h"
 #include "photic/dbsc/outline.h"
@@ -62,8 +60,7 @@ StrokeMesh triangulate(const DiskBSpline& curve, double tolerance) {
     const Sample& s = *rows[i];
     for (int j = 0; j < kColumns; ++j) {
       const double u = -1 + 2.0 * j / (kColumns - 1);
-      const Vec2 side = u >= 0 ? s.envelope.left : s.envelope.right;
-      addVertex(mesh, s.disk.centre + std::abs(u) * (side - s.disk.centre), s.t, u);
+      addVertex(mesh, dbsc_detail::interiorPoint(s.disk, s.envelope, u), s.t, u);
     }
     if (i == 0) continue;
     const int base = int(i - 1) * kColumns;

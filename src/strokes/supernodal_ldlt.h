@@ -30,7 +30,8 @@ class SupernodalLdlt {
   // Returns false where the factorisation fails.
   bool compute(const SparseMatrix& A);
 
-  // x = A^{-1} b; x and b may not alias.
+  // x = A^{-1} b; x and b may not alias. One solve at a time per object (its
+  // work vectors are members).
   void solve(const double* b, double* x) const;
 
   int supernodes() const { return int(start_.size()) - 1; }

@@ -10,6 +10,12 @@
 
 namespace photic {
 
+// How an open DBSC ends (Freestyle's caps): Round, the half disks of the end
+// circles (the default, SPEC 5.2); Butt, straight across between the two end
+// envelope points; Square, the butt moved outward by the end radius along
+// the end tangent. Closed DBSCs have no ends.
+enum class CapStyle { Round, Butt, Square };
+
 struct CubicBezier {
   Vec2 p0, p1, p2, p3;
 };

@@ -11,13 +11,16 @@ namespace {
 
 constexpr double kShortestStep = 0.1;  // px at 1024
 
-const detail::EnumNames<StrokeModifierKind>& modifierNames() {
-  static const detail::EnumNames<StrokeModifierKind> names(
-      "stroke modifier", {{StrokeModifierKind::Smooth, "smooth"},
-                          {StrokeModifierKind::Displace, "displace"},
-                          {StrokeModifierKind::Stretch, "stretch"},
-                          {StrokeModifierKind::TipRemove, "tip-remove"},
-                          {StrokeModifierKind::Dash, "dash"}});
+using ModifierSwitches = detail::Switches<StrokeModifierKind, StrokeModifiers>;
+const ModifierSwitches& modifierNames() {
+  using M = const StrokeModifiers&;
+  static const ModifierSwitches names(
+      "stroke modifier",
+      {{StrokeModifierKind::Smooth, "smooth", [](M m) -> const bool& { return m.smooth.enabled; }},
+       {StrokeModifierKind::Displace, "displace", [](M m) -> const bool& { return m.displace.enabled; }},
+       {StrokeModifierKind::Stretch, "stretch", [](M m) -> const bool& { return m.stretch.enabled; }},
+       {StrokeModifierKind::TipRemove, "tip-remove", [](M m) -> const bool& { return m.tipRemove.enabled; }},
+       {StrokeModifierKind::Dash, "dash", [](M m) -> const bool& { return m.dash.enabled; }}});
   return names;
 }
 
@@ -27,18 +30,6 @@ const detail::EnumNames<CapStyle>& capNames() {
   return names;
 }
 
-template <class Modifiers>
-auto& enabledFlag(Modifiers& m, StrokeModifierKind kind) {
-  switch (kind) {
-    case StrokeModifierKind::Smooth: return m.smooth.enabled;
-    case StrokeModifierKind::Displace: return m.displace.enabled;
-    case StrokeModifierKind::Stretch: return m.stretch.enabled;
-    case StrokeModifierKind::TipRemove: return m.tipRemove.enabled;
-    case StrokeModifierKind::Dash: break;
-  }
-  return m.dash.enabled;
-}
-
 }  // namespace
 
 std::string toString(StrokeModifierKind kind) { return modifierNames().name(kind); }
@@ -46,15 +37,9 @@ std::string toString(CapStyle cap) { return capNames().name(cap); }
 StrokeModifierKind strokeModifierFromString(const std::string& s) { return modifierNames().parse(s); }
 CapStyle capStyleFromString(const std::string& s) { return capNames().parse(s); }
 
-const std::vector<StrokeModifierKind>& allStrokeModifiers() {
-  static const std::vector<StrokeModifierKind> all = modifierNames().values();
-  return all;
-}
-
-bool isEnabled(const StrokeModifiers& modifiers, StrokeModifierKind kind) { return enabledFlag(modifiers, kind); }
-void setEnabled(StrokeModifiers& modifiers, StrokeModifierKind kind, bool enabled) {
-  enabledFlag(modifiers, kind) = enabled;
-}
+const std::vector<StrokeModifierKind>& allStrokeModifiers() { return modifierNames().values(); }
+bool isEnabled(const StrokeModifiers& m, StrokeModifierKind kind) { return modifierNames().enabled(m, kind); }
+void setEnabled(StrokeModifiers& m, StrokeModifierKind kind, bool on) { modifierNames().set(m, kind, on); }
 
 void validateStrokeModifiers(const StrokeModifiers& m) {
   const detail::FieldChecks check("modifiers");
@@ -77,7 +62,7 @@ void validateStrokeModifiers(const StrokeModifiers& m) {
     check.atLeast(at + ".dash", pattern[k].dash, kShortestStep);
     check.atLeast(at + ".gap", pattern[k].gap, kShortestStep);
   }
-  if (m.cap != CapStyle::Round && m.cap != CapStyle::Butt && m.cap != CapStyle::Square)
+  if (!capNames().contains(m.cap))
     check.fail("cap", "is not a cap style (" + std::to_string(int(m.cap)) + ")");
 }
 

@@ -11,18 +11,21 @@ namespace photic {
 
 namespace {
 
-const detail::EnumNames<ThicknessScheme>& schemeNames() {
-  static const detail::EnumNames<ThicknessScheme> names(
-      "thickness scheme", {{ThicknessScheme::Constant, "constant"},
-                           {ThicknessScheme::Random, "random"},
-                           {ThicknessScheme::Depth, "depth"},
-                           {ThicknessScheme::Curvature, "curvature"},
-                           {ThicknessScheme::Strength, "strength"},
-                           {ThicknessScheme::Isophote, "isophote"},
-                           {ThicknessScheme::Taper, "taper"},
-                           {ThicknessScheme::AlongStroke, "along-stroke"},
-                           {ThicknessScheme::Calligraphy, "calligraphy"},
-                           {ThicknessScheme::Noise, "noise"}});
+using SchemeSwitches = detail::Switches<ThicknessScheme, ThicknessParameters>;
+const SchemeSwitches& schemeNames() {
+  using P = const ThicknessParameters&;
+  static const SchemeSwitches names(
+      "thickness scheme",
+      {{ThicknessScheme::Constant, "constant", [](P p) -> const bool& { return p.constant.enabled; }},
+       {ThicknessScheme::Random, "random", [](P p) -> const bool& { return p.random.enabled; }},
+       {ThicknessScheme::Depth, "depth", [](P p) -> const bool& { return p.depth.enabled; }},
+       {ThicknessScheme::Curvature, "curvature", [](P p) -> const bool& { return p.curvature.enabled; }},
+       {ThicknessScheme::Strength, "strength", [](P p) -> const bool& { return p.strength.enabled; }},
+       {ThicknessScheme::Isophote, "isophote", [](P p) -> const bool& { return p.isophote.enabled; }},
+       {ThicknessScheme::Taper, "taper", [](P p) -> const bool& { return p.taper.enabled; }},
+       {ThicknessScheme::AlongStroke, "along-stroke", [](P p) -> const bool& { return p.alongStroke.enabled; }},
+       {ThicknessScheme::Calligraphy, "calligraphy", [](P p) -> const bool& { return p.calligraphy.enabled; }},
+       {ThicknessScheme::Noise, "noise", [](P p) -> const bool& { return p.noise.enabled; }}});
   return names;
 }
 
@@ -38,24 +41,6 @@ const detail::EnumNames<DepthRange>& depthRangeNames() {
   return names;
 }
 
-// The enabled flag of a scheme (one place maps the enumeration to fields).
-template <class Params>
-auto& enabledFlag(Params& p, ThicknessScheme scheme) {
-  switch (scheme) {
-    case ThicknessScheme::Constant: return p.constant.enabled;
-    case ThicknessScheme::Random: return p.random.enabled;
-    case ThicknessScheme::Depth: return p.depth.enabled;
-    case ThicknessScheme::Curvature: return p.curvature.enabled;
-    case ThicknessScheme::Strength: return p.strength.enabled;
-    case ThicknessScheme::Isophote: return p.isophote.enabled;
-    case ThicknessScheme::Taper: return p.taper.enabled;
-    case ThicknessScheme::AlongStroke: return p.alongStroke.enabled;
-    case ThicknessScheme::Calligraphy: return p.calligraphy.enabled;
-    case ThicknessScheme::Noise: break;
-  }
-  return p.noise.enabled;
-}
-
 }  // namespace
 
 std::string toString(ThicknessScheme scheme) { return schemeNames().name(scheme); }
@@ -65,15 +50,9 @@ ThicknessScheme thicknessSchemeFromString(const std::string& s) { return schemeN
 TaperShape taperShapeFromString(const std::string& s) { return taperNames().parse(s); }
 DepthRange depthRangeFromString(const std::string& s) { return depthRangeNames().parse(s); }
 
-const std::vector<ThicknessScheme>& allThicknessSchemes() {
-  static const std::vector<ThicknessScheme> all = schemeNames().values();
-  return all;
-}
-
-bool isEnabled(const ThicknessParameters& params, ThicknessScheme scheme) { return enabledFlag(params, scheme); }
-void setEnabled(ThicknessParameters& params, ThicknessScheme scheme, bool enabled) {
-  enabledFlag(params, scheme) = enabled;
-}
+const std::vector<ThicknessScheme>& allThicknessSchemes() { return schemeNames().values(); }
+bool isEnabled(const ThicknessParameters& p, ThicknessScheme scheme) { return schemeNames().enabled(p, scheme); }
+void setEnabled(ThicknessParameters& p, ThicknessScheme scheme, bool on) { schemeNames().set(p, scheme, on); }
 
 void validateThicknessParameters(const ThicknessParameters& p) {
   const detail::FieldChecks check("thickness");
@@ -82,7 +61,7 @@ void validateThicknessParameters(const ThicknessParameters& p) {
   check.within("random.alongAmplitude", p.random.alongAmplitude, 0, 1);
   check.positive("random.period", p.random.period);
   check.factorRange("depth", p.depth.minFactor, p.depth.maxFactor);
-  if (p.depth.range != DepthRange::Frame && p.depth.range != DepthRange::Strokes)
+  if (!depthRangeNames().contains(p.depth.range))
     check.fail("depth.range", "is not a depth range (" + std::to_string(int(p.depth.range)) + ")");
   check.nonNegative("curvature.bendFactor", p.curvature.bendFactor);
   check.positive("curvature.radius", p.curvature.radius);
@@ -93,7 +72,7 @@ void validateThicknessParameters(const ThicknessParameters& p) {
   check.factorRange("isophote", p.isophote.minFactor, p.isophote.maxFactor);
   check.nonNegative("taper.startLength", p.taper.startLength);
   check.nonNegative("taper.endLength", p.taper.endLength);
-  if (p.taper.shape != TaperShape::Linear && p.taper.shape != TaperShape::Smooth && p.taper.shape != TaperShape::Power)
+  if (!taperNames().contains(p.taper.shape))
     check.fail("taper.shape", "is not a taper shape (" + std::to_string(int(p.taper.shape)) + ")");
   check.positive("taper.exponent", p.taper.exponent);
   const auto& curve = p.alongStroke.curve;

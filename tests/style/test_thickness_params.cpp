@@ -30,6 +30,23 @@ struct BadValue {
   std::function<void(Params&)> spoil;
 };
 
+// Each case spoils a default Params; `check` must then throw one line that
+// starts "<prefix>: <field> ". Returns the messages.
+template <class Params>
+std::vector<std::string> expectEachNamesItsField(const std::vector<BadValue<Params>>& cases, const std::string& prefix,
+                                                 void (*check)(const Params&)) {
+  std::vector<std::string> messages;
+  for (const auto& c : cases) {
+    Params p;
+    c.spoil(p);
+    const std::string message = errorOf([&] { check(p); });
+    EXPECT_EQ(message.rfind(prefix + ": " + c.field + " ", 0), 0u) << c.field << ": " << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    messages.push_back(message);
+  }
+  return messages;
+}
+
 }  // namespace
 
 TEST(ThicknessParameters, DefaultsAreValid) {
@@ -69,14 +86,11 @@ TEST(ThicknessParameters, EveryBadValueNamesItsField) {
       {"window", [](auto& p) { p.window = 0; }},
       {"minRadius", [](auto& p) { p.minRadius = -0.05; }},
   };
-  for (const auto& c : cases) {
+  const std::vector<std::string> messages = expectEachNamesItsField(cases, "thickness", validateThicknessParameters);
+  for (std::size_t k = 0; k < cases.size(); ++k) {  // the entry point checks them too
     ThicknessParameters p;
-    c.spoil(p);
-    const std::string message = errorOf([&] { validateThicknessParameters(p); });
-    EXPECT_EQ(message.rfind("thickness: " + c.field + " ", 0), 0u) << c.field << ": " << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    // The entry point checks them too.
-    EXPECT_EQ(errorOf([&] { strokeBodies({}, p, StrokeModifiers{}, {}); }), message);
+    cases[k].spoil(p);
+    EXPECT_EQ(errorOf([&] { strokeBodies({}, p, StrokeModifiers{}, {}); }), messages[k]);
   }
   ThicknessParameters p;
   p.taper.startLength = -1;
@@ -101,12 +115,11 @@ TEST(ThicknessParameters, EveryBadModifierNamesItsField) {
       {"dash.pattern[1].gap", [](auto& m) { m.dash.pattern = {{1, 1}, {2, 0}}; }},
       {"cap", [](auto& m) { m.cap = CapStyle(5); }},
   };
-  for (const auto& c : cases) {
+  const std::vector<std::string> messages = expectEachNamesItsField(cases, "modifiers", validateStrokeModifiers);
+  for (std::size_t k = 0; k < cases.size(); ++k) {  // the entry point checks them too
     StrokeModifiers m;
-    c.spoil(m);
-    const std::string message = errorOf([&] { validateStrokeModifiers(m); });
-    EXPECT_EQ(message.rfind("modifiers: " + c.field + " ", 0), 0u) << c.field << ": " << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    cases[k].spoil(m);
+    EXPECT_EQ(errorOf([&] { strokeBodies({}, ThicknessParameters{}, m, {}); }), messages[k]);
   }
   ThicknessContext bad;
   bad.scale = 0;

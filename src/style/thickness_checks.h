@@ -16,7 +16,7 @@ class FieldChecks {
  public:
   explicit FieldChecks(std::string what) : what_(std::move(what)) {}
 
-  void fail(const std::string& field, const std::string& problem) const {
+  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
     throw ParameterError(what_ + ": " + field + " " + problem);
   }
   void positive(const std::string& field, double v) const {

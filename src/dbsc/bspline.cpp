@@ -1,5 +1,5 @@
-// Basis functions, evaluation, validation and knot insertion of disk B-spline
-// curves (SPEC §5.1), after Piegl & Tiller's A2.1, A2.2, A2.3 and A5.1.
+// Basis functions, evaluation and validation of disk B-spline curves (SPEC
+// §5.1), open and closed, after Piegl & Tiller's A2.1, A2.2 and A2.3.
 #include "photic/dbsc/bspline.h"
 
 #include <algorithm>
@@ -9,10 +9,10 @@
 
 #include "../core/number_text.h"
 #include "control_points.h"
+#include "periodic.h"
 
 namespace photic {
 
-using dbsc_detail::drop;
 using dbsc_detail::lift;
 using detail::numberText;
 
@@ -34,9 +34,10 @@ void validate(const DiskBSpline& curve) {
   if (n < p + 1)
     fail("needs at least degree+1 = " + std::to_string(p + 1) + " control disks, got " + std::to_string(n));
   const std::vector<double>& U = curve.knots;
-  if (int(U.size()) != n + p + 1)
-    fail("needs control disks + degree + 1 = " + std::to_string(n + p + 1) + " knots, got " +
-         std::to_string(U.size()));
+  const int knotCount = curve.closed ? n + 1 : n + p + 1;
+  if (int(U.size()) != knotCount)
+    fail(std::string(curve.closed ? "a closed curve needs control disks + 1 = " : "needs control disks + degree + 1 = ") +
+         std::to_string(knotCount) + " knots, got " + std::to_string(U.size()));
   for (int i = 0; i < n; ++i) {
     const Disk& d = curve.disks[i];
     if (!std::isfinite(d.centre.x) || !std::isfinite(d.centre.y) || !std::isfinite(d.radius))
@@ -48,7 +49,18 @@ void validate(const DiskBSpline& curve) {
     if (i > 0 && U[i] < U[i - 1])
       fail("knots must be non-decreasing, knot " + std::to_string(i) + " = " + numberText(U[i]) + " < " + numberText(U[i - 1]));
   }
-  if (!(U[p] < U[n])) fail("empty parameter range [" + numberText(U[p]) + ", " + numberText(U[n]) + "]");
+  const double a = startParameter(curve), b = endParameter(curve);
+  if (!(a < b)) fail("empty parameter range [" + numberText(a) + ", " + numberText(b) + "]");
+  if (curve.closed) {
+    // One period's knots u_0..u_{n-1}; u_n only closes the period.
+    if (!(U[n - 1] < U[n]))
+      fail("closed curve: knot " + std::to_string(n - 1) + " must be below the period's end " + numberText(U[n]) +
+           " (repeat the first knot for a multiple seam knot)");
+    for (int i = 0; i < n; ++i)
+      if (int(std::count(U.begin(), U.begin() + n, U[i])) > p)
+        fail("knot " + numberText(U[i]) + " repeated more than degree = " + std::to_string(p) + " times");
+    return;
+  }
   if (multiplicity(U, U[0]) != p + 1 || multiplicity(U, U.back()) != p + 1)
     fail("knots must be clamped: the first and last degree+1 = " + std::to_string(p + 1) + " knots equal");
   for (int i = p + 1; i < n; ++i)
@@ -56,11 +68,16 @@ void validate(const DiskBSpline& curve) {
       fail("interior knot " + numberText(U[i]) + " repeated more than degree = " + std::to_string(p) + " times");
 }
 
-double startParameter(const DiskBSpline& curve) { return curve.knots.at(std::size_t(curve.degree)); }
+double startParameter(const DiskBSpline& curve) {
+  return curve.closed ? curve.knots.at(0) : curve.knots.at(std::size_t(curve.degree));
+}
 double endParameter(const DiskBSpline& curve) { return curve.knots.at(curve.disks.size()); }
 
-int findSpan(const std::vector<double>& U, int p, double t) {
-  const int n = int(U.size()) - p - 1;  // number of basis functions
+namespace {
+
+// A2.1 on a knot array of `size` entries.
+int findSpanIn(const double* U, int size, int p, double t) {
+  const int n = size - p - 1;  // number of basis functions
   if (t >= U[n]) {
     // t = b belongs to the last non-empty span.
     int k = n - 1;
@@ -77,6 +94,10 @@ int findSpan(const std::vector<double>& U, int p, double t) {
   }
   return mid;
 }
+
+}  // namespace
+
+int findSpan(const std::vector<double>& U, int p, double t) { return findSpanIn(U.data(), int(U.size()), p, t); }
 
 BasisValues basisFunctions(const std::vector<double>& U, int p, double t) {
   BasisValues out;
@@ -105,10 +126,10 @@ namespace {
 // A2.3 on caller-provided scratch, so evaluation on the hot path allocates
 // nothing: ndu (p+1)², a 2(p+1), left and right p+1 each; derivatives
 // (order+1)(p+1), row k the k-th derivatives. Returns the span.
-int basisDerivativesInto(const std::vector<double>& U, int p, double t, int order, double* ndu, double* a,
+int basisDerivativesInto(const double* U, int size, int p, double t, int order, double* ndu, double* a,
                          double* left, double* right, double* derivatives) {
-  const int span = findSpan(U, p, t);
-  t = std::clamp(t, U[p], U[U.size() - p - 1]);
+  const int span = findSpanIn(U, size, p, t);
+  t = std::clamp(t, U[p], U[size - p - 1]);
   const int i = span, n = std::min(order, p), w = p + 1;
   auto N = [&](int r, int c) -> double& { return ndu[r * w + c]; };
   auto A = [&](int r, int c) -> double& { return a[r * w + c]; };
@@ -170,30 +191,44 @@ BasisDerivatives basisDerivatives(const std::vector<double>& U, int p, double t,
   std::vector<double> ndu(static_cast<std::size_t>(w * w)), a(static_cast<std::size_t>(2 * w)),
       left(static_cast<std::size_t>(w)), right(static_cast<std::size_t>(w)), flat(static_cast<std::size_t>(rows * w));
   BasisDerivatives out;
-  out.span = basisDerivativesInto(U, p, t, order, ndu.data(), a.data(), left.data(), right.data(), flat.data());
+  out.span = basisDerivativesInto(U.data(), int(U.size()), p, t, order, ndu.data(), a.data(), left.data(), right.data(),
+                                  flat.data());
   out.derivatives.resize(std::size_t(rows));
   for (int k = 0; k < rows; ++k) out.derivatives[std::size_t(k)].assign(flat.begin() + k * w, flat.begin() + (k + 1) * w);
   return out;
 }
 
 DiskPoint dbsc_detail::evaluateValid(const DiskBSpline& curve, double t) {
+  // A2.3 on the span's window (periodic.h): one code path for open and
+  // closed curves, the window's span being p.
   const int p = curve.degree, w = p + 1;
   constexpr int kw = kStackDegree + 1;
-  double ndu[kw * kw], a[2 * kw], left[kw], right[kw], stackDerivatives[3 * kw];
+  double ndu[kw * kw], a[2 * kw], left[kw], right[kw], stackDerivatives[3 * kw], stackKnots[2 * kw];
+  Vec3 stackPoints[kw];
   std::vector<double> heap;  // only for degrees above kStackDegree
+  std::vector<Vec3> heapPoints;
   double* derivatives = stackDerivatives;
-  int span = 0;
+  double* knots = stackKnots;
+  Vec3* points = stackPoints;
+  double used = t;
+  const int span = dbsc_detail::spanOf(curve, t, &used);
+  if (p > kStackDegree) {
+    heap.resize(std::size_t(w * w + 2 * w + 2 * w + 3 * w + 2 * w));
+    heapPoints.resize(std::size_t(w));
+    knots = heap.data() + w * w + 7 * w;
+    points = heapPoints.data();
+  }
+  dbsc_detail::spanWindow(curve, span, knots, points);
   if (p <= kStackDegree) {
-    span = basisDerivativesInto(curve.knots, p, t, 2, ndu, a, left, right, derivatives);
+    basisDerivativesInto(knots, 2 * w, p, used, 2, ndu, a, left, right, derivatives);
   } else {
-    heap.resize(std::size_t(w * w + 2 * w + 2 * w + 3 * w));
     double* h = heap.data();
     derivatives = h + w * w + 4 * w;
-    span = basisDerivativesInto(curve.knots, p, t, 2, h, h + w * w, h + w * w + 2 * w, h + w * w + 3 * w, derivatives);
+    basisDerivativesInto(knots, 2 * w, p, used, 2, h, h + w * w, h + w * w + 2 * w, h + w * w + 3 * w, derivatives);
   }
   Vec3 d[3];
   for (int k = 0; k <= 2; ++k)
-    for (int j = 0; j <= p; ++j) d[k] += derivatives[k * w + j] * lift(curve.disks[std::size_t(span - p + j)]);
+    for (int j = 0; j <= p; ++j) d[k] += derivatives[k * w + j] * points[j];
   DiskPoint out;
   out.centre = {d[0].x, d[0].y};
   out.dcentre = {d[1].x, d[1].y};
@@ -204,45 +239,45 @@ DiskPoint dbsc_detail::evaluateValid(const DiskBSpline& curve, double t) {
   return out;
 }
 
+double dbsc_detail::periodicKnot(const DiskBSpline& curve, int j) {
+  const int n = int(curve.disks.size());
+  const int q = j >= 0 ? j / n : -((-j + n - 1) / n);  // floor(j / n)
+  const int r = j - q * n;
+  return curve.knots[std::size_t(r)] + q * period(curve);
+}
+
+double dbsc_detail::wrapParameter(const DiskBSpline& curve, double t) {
+  const double a = curve.knots.front(), b = curve.knots.back(), T = b - a;
+  if (t >= a && t < b) return t;
+  double w = t - T * std::floor((t - a) / T);
+  if (!(w >= a && w < b)) w = a;  // rounding at the ends of the period
+  return w;
+}
+
+int dbsc_detail::spanOf(const DiskBSpline& curve, double t, double* used) {
+  if (!curve.closed) {
+    const std::vector<double>& U = curve.knots;
+    *used = std::clamp(t, U[std::size_t(curve.degree)], U[curve.disks.size()]);
+    return findSpan(U, curve.degree, t);
+  }
+  *used = wrapParameter(curve, t);
+  const auto first = curve.knots.begin(), last = first + std::ptrdiff_t(curve.disks.size());
+  return int(std::upper_bound(first, last, *used) - first) - 1;
+}
+
+int dbsc_detail::firstSpan(const DiskBSpline& curve) { return curve.closed ? 0 : curve.degree; }
+int dbsc_detail::spanEnd(const DiskBSpline& curve) { return int(curve.disks.size()); }
+
+void dbsc_detail::spanWindow(const DiskBSpline& curve, int k, double* knots, Vec3* points) {
+  const int p = curve.degree, n = int(curve.disks.size());
+  for (int i = 0; i <= 2 * p + 1; ++i)
+    knots[i] = curve.closed ? periodicKnot(curve, k - p + i) : curve.knots[std::size_t(k - p + i)];
+  for (int j = 0; j <= p; ++j) points[j] = lift(curve.disks[std::size_t(((k - p + j) % n + n) % n)]);
+}
+
 DiskPoint evaluate(const DiskBSpline& curve, double t) {
   validate(curve);
   return dbsc_detail::evaluateValid(curve, t);
-}
-
-DiskBSpline insertKnot(const DiskBSpline& curve, double t, int times) {
-  validate(curve);
-  const int p = curve.degree, n = int(curve.disks.size()) - 1;  // n: last index, as the book
-  const std::vector<double>& UP = curve.knots;
-  if (!(t > startParameter(curve) && t < endParameter(curve)))
-    fail("knot insertion needs a < t < b, got t = " + numberText(t));
-  if (times < 0) fail("knot insertion count must be non-negative, got " + std::to_string(times));
-  const int s = multiplicity(UP, t), r = times;
-  if (r + s > p)
-    fail("inserting " + numberText(t) + " " + std::to_string(r) + " times would give multiplicity " +
-         std::to_string(r + s) + " > degree " + std::to_string(p));
-  if (r == 0) return curve;
-  const int k = findSpan(UP, p, t), mp = n + p + 1;
-  const std::vector<Vec3> P = lift(curve.disks);
-  std::vector<double> UQ(mp + r + 1);
-  std::vector<Vec3> Q(n + r + 1), R(p + 1);
-  for (int i = 0; i <= k; ++i) UQ[i] = UP[i];
-  for (int i = 1; i <= r; ++i) UQ[k + i] = t;
-  for (int i = k + 1; i <= mp; ++i) UQ[i + r] = UP[i];
-  for (int i = 0; i <= k - p; ++i) Q[i] = P[i];
-  for (int i = k - s; i <= n; ++i) Q[i + r] = P[i];
-  for (int i = 0; i <= p - s; ++i) R[i] = P[k - p + i];
-  int L = 0;
-  for (int j = 1; j <= r; ++j) {
-    L = k - p + j;
-    for (int i = 0; i <= p - j - s; ++i) {
-      const double alpha = (t - UP[L + i]) / (UP[i + k + 1] - UP[L + i]);
-      R[i] = alpha * R[i + 1] + (1.0 - alpha) * R[i];
-    }
-    Q[L] = R[0];
-    Q[k + r - j - s] = R[p - j - s];
-  }
-  for (int i = L + 1; i < k - s; ++i) Q[i] = R[i - L];
-  return {p, UQ, drop(Q)};
 }
 
 DiskBSpline scaleRadii(const DiskBSpline& curve, double factor) {

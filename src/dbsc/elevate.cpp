@@ -22,6 +22,8 @@ double binomial(int n, int k) {
 
 DiskBSpline elevateDegree(const DiskBSpline& curve, int by) {
   validate(curve);
+  if (curve.closed)
+    throw ParameterError("disk B-spline: degree elevation of a closed curve is not supported (elevate subCurve(curve, a, b))");
   if (by < 0) throw ParameterError("disk B-spline: degree elevation must be non-negative, got " + std::to_string(by));
   if (by == 0) return curve;
   const int p = curve.degree, t = by, n = int(curve.disks.size()) - 1;  // n: last index, as the book

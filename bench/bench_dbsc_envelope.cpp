@@ -1,10 +1,12 @@
 // dbsc_envelope/<n>: the outlines of n disk B-spline strokes (SPEC 5.2) as
-// closed paths of cubic Béziers (what SVG/PDF export will write) and as
-// polygons, at a quarter-pixel tolerance. The strokes: the random drawing of
-// strokes_fit (20–200 px each), every one approximated by a cubic DBSC with
-// one control disk per 10 px (at least 4), radius 1.5 px tapering to 0.3 at
-// both ends; the construction is outside the timing. Goal (issue 10):
-// 5,000 outlines ≤ 20 ms. Counter: Béziers per stroke.
+// closed contours of cubic Béziers (what SVG/PDF export will write), by the
+// batch outlineContours (strokes spread over the threads); _serial, the same
+// one stroke after another on one thread; _polygon, outline() polygons, one
+// after another. All at a quarter-pixel tolerance with round caps. The
+// strokes: the random drawing of strokes_fit (20–200 px each), every one
+// approximated by a cubic DBSC with one control disk per 10 px (at least 4),
+// radius 1.5 px tapering to 0.3 at both ends; the construction is outside the
+// timing. Goal (issue 10): 5,000 outlines ≤ 20 ms. Counter: Béziers per stroke.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -38,14 +40,22 @@ void BM_dbsc_envelope_beziers(benchmark::State& state) {
   const std::vector<DiskBSpline> strokes = randomDiskStrokes(int(state.range(0)));
   std::size_t segments = 0;
   for (auto _ : state) {
+    const std::vector<std::vector<BezierContour>> outlines = outlineContours(strokes, 0.25);
+    benchmark::DoNotOptimize(outlines.data());
     segments = 0;
-    for (const DiskBSpline& s : strokes) {
-      const std::vector<CubicBezier> path = outlineBeziers(s, 0.25);
-      segments += path.size();
-      benchmark::DoNotOptimize(path.data());
-    }
+    for (const std::vector<BezierContour>& contours : outlines)
+      for (const BezierContour& c : contours) segments += c.size();
   }
   state.counters["beziers_per_stroke"] = double(segments) / double(strokes.size());
+}
+
+void BM_dbsc_envelope_serial(benchmark::State& state) {
+  const std::vector<DiskBSpline> strokes = randomDiskStrokes(int(state.range(0)));
+  for (auto _ : state)
+    for (const DiskBSpline& s : strokes) {
+      const std::vector<BezierContour> contours = outlineContours(s, 0.25);
+      benchmark::DoNotOptimize(contours.data());
+    }
 }
 
 void BM_dbsc_envelope_polygons(benchmark::State& state) {
@@ -59,8 +69,9 @@ void BM_dbsc_envelope_polygons(benchmark::State& state) {
 
 const int registered = [] {
   for (auto* bm : {benchmark::RegisterBenchmark("dbsc_envelope", BM_dbsc_envelope_beziers),
+                   benchmark::RegisterBenchmark("dbsc_envelope_serial", BM_dbsc_envelope_serial),
                    benchmark::RegisterBenchmark("dbsc_envelope_polygon", BM_dbsc_envelope_polygons)})
-    bm->Arg(5000)->Unit(benchmark::kMillisecond)->MinTime(0.5)->Repetitions(5)->ReportAggregatesOnly(true);
+    bm->Arg(5000)->Unit(benchmark::kMillisecond)->MinTime(0.5)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
   return 0;
 }();
 

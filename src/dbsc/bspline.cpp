@@ -20,9 +20,13 @@ namespace {
 
 [[noreturn]] void fail(const std::string& what) { throw ParameterError("disk B-spline: " + what); }
 
-// Multiplicity of the value knots[i] (counting every equal entry).
-int multiplicity(const std::vector<double>& knots, double t) {
-  return int(std::count(knots.begin(), knots.end(), t));
+// Multiplicity of knots[i] among knots[0..end) (sorted already): the length
+// of its run of equal values.
+int runLength(const std::vector<double>& knots, std::size_t i, std::size_t end) {
+  std::size_t lo = i, hi = i + 1;
+  while (lo > 0 && knots[lo - 1] == knots[i]) --lo;
+  while (hi < end && knots[hi] == knots[i]) ++hi;
+  return int(hi - lo);
 }
 
 }  // namespace
@@ -57,14 +61,14 @@ void validate(const DiskBSpline& curve) {
       fail("closed curve: knot " + std::to_string(n - 1) + " must be below the period's end " + numberText(U[n]) +
            " (repeat the first knot for a multiple seam knot)");
     for (int i = 0; i < n; ++i)
-      if (int(std::count(U.begin(), U.begin() + n, U[i])) > p)
+      if (runLength(U, std::size_t(i), std::size_t(n)) > p)
         fail("knot " + numberText(U[i]) + " repeated more than degree = " + std::to_string(p) + " times");
     return;
   }
-  if (multiplicity(U, U[0]) != p + 1 || multiplicity(U, U.back()) != p + 1)
+  if (runLength(U, 0, U.size()) != p + 1 || runLength(U, U.size() - 1, U.size()) != p + 1)
     fail("knots must be clamped: the first and last degree+1 = " + std::to_string(p + 1) + " knots equal");
   for (int i = p + 1; i < n; ++i)
-    if (multiplicity(U, U[i]) > p)
+    if (runLength(U, std::size_t(i), U.size()) > p)
       fail("interior knot " + numberText(U[i]) + " repeated more than degree = " + std::to_string(p) + " times");
 }
 
@@ -270,8 +274,12 @@ int dbsc_detail::spanEnd(const DiskBSpline& curve) { return int(curve.disks.size
 
 void dbsc_detail::spanWindow(const DiskBSpline& curve, int k, double* knots, Vec3* points) {
   const int p = curve.degree, n = int(curve.disks.size());
-  for (int i = 0; i <= 2 * p + 1; ++i)
-    knots[i] = curve.closed ? periodicKnot(curve, k - p + i) : curve.knots[std::size_t(k - p + i)];
+  if (!curve.closed) {
+    for (int i = 0; i <= 2 * p + 1; ++i) knots[i] = curve.knots[std::size_t(k - p + i)];
+    for (int j = 0; j <= p; ++j) points[j] = lift(curve.disks[std::size_t(k - p + j)]);
+    return;
+  }
+  for (int i = 0; i <= 2 * p + 1; ++i) knots[i] = periodicKnot(curve, k - p + i);
   for (int j = 0; j <= p; ++j) points[j] = lift(curve.disks[std::size_t(((k - p + j) % n + n) % n)]);
 }
 

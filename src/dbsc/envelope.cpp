@@ -10,15 +10,16 @@
 #include "../core/number_text.h"
 #include "control_points.h"
 #include "envelope_samples.h"
+#include "pieces.h"
 
 namespace photic {
 
 namespace dbsc_detail {
 
-Sample sampleAt(const DiskBSpline& curve, double t) {
+Sample sampleAt(const Pieces& pieces, int piece, double t) {
   Sample s;
   s.t = t;
-  s.disk = dbsc_detail::evaluateValid(curve, t);
+  s.disk = pieces.at(piece, t);
   s.envelope = envelopeAt(s.disk);
   return s;
 }
@@ -44,10 +45,10 @@ double distanceToSegment(Vec2 x, Vec2 a, Vec2 b) {
 // Halve [s0, s1] while the midpoint's envelope points stray from the chords
 // by more than the tolerance, or validity changes inside (to find where the
 // envelope starts or stops); appends the samples after s0 up to s1.
-void refine(const DiskBSpline& curve, const Sample& s0, const Sample& s1, int depth, double tolerance,
-            std::vector<Sample>& out) {
+void refine(const dbsc_detail::Pieces& pieces, int piece, const Sample& s0, const Sample& s1, int depth,
+            double tolerance, std::vector<Sample>& out) {
   if (depth < kMaxDepth) {
-    const Sample mid = sampleAt(curve, 0.5 * (s0.t + s1.t));
+    const Sample mid = sampleAt(pieces, piece, 0.5 * (s0.t + s1.t));
     const EnvelopePoint &e0 = s0.envelope, &e1 = s1.envelope, &em = mid.envelope;
     bool split;
     if (e0.valid && e1.valid && em.valid)
@@ -56,8 +57,8 @@ void refine(const DiskBSpline& curve, const Sample& s0, const Sample& s1, int de
     else
       split = e0.valid || e1.valid || em.valid;
     if (split) {
-      refine(curve, s0, mid, depth + 1, tolerance, out);
-      refine(curve, mid, s1, depth + 1, tolerance, out);
+      refine(pieces, piece, s0, mid, depth + 1, tolerance, out);
+      refine(pieces, piece, mid, s1, depth + 1, tolerance, out);
       return;
     }
   }
@@ -71,15 +72,18 @@ namespace dbsc_detail {
 double angleOf(Vec2 v) { return std::atan2(v.y, v.x); }
 
 ArcSweep arcSweep(Vec2 c, Vec2 from, Vec2 to, Vec2 through) {
-  const double a0 = angleOf(from - c);
-  auto wrap = [](double a) { return a - 2 * kPi * std::floor(a / (2 * kPi)); };
-  const double ccw = wrap(angleOf(to - c) - a0), toThrough = wrap(angleOf(through) - a0);
-  return {a0, toThrough <= ccw ? ccw : ccw - 2 * kPi};
+  const Vec2 v = from - c, w = to - c;
+  auto wrap = [](double a) { return a < 0 ? a + 2 * kPi : a; };
+  auto cross = [](Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; };
+  // Angles from v counter-clockwise in [0, 2π).
+  const double ccw = wrap(std::atan2(cross(v, w), dot(v, w))), toThrough = wrap(std::atan2(cross(v, through), dot(v, through)));
+  const double length = norm(v);
+  return {angleOf(v), length > 0 ? (1.0 / length) * v : Vec2{1, 0}, toThrough <= ccw ? ccw : ccw - 2 * kPi};
 }
 
 void appendArc(Vec2 c, double r, Vec2 from, Vec2 to, Vec2 through, double tolerance, std::vector<Vec2>& out) {
   if (!(r > 0)) return;
-  const auto [a0, sweep] = arcSweep(c, from, to, through);
+  const auto [a0, direction, sweep] = arcSweep(c, from, to, through);
   const double step = std::min(2 * std::acos(std::max(-1.0, 1 - tolerance / r)), kPi / 2);
   const int steps = std::max(1, int(std::ceil(std::abs(sweep) / step)));
   for (int i = 1; i < steps; ++i) {
@@ -88,19 +92,26 @@ void appendArc(Vec2 c, double r, Vec2 from, Vec2 to, Vec2 through, double tolera
   }
 }
 
-std::vector<Sample> sampleEnvelope(const DiskBSpline& curve, double tolerance) {
-  const std::vector<double>& U = curve.knots;
-  std::vector<Sample> samples{sampleAt(curve, startParameter(curve))};
-  for (std::size_t k = std::size_t(curve.degree); k + 1 < U.size() - std::size_t(curve.degree); ++k) {
-    if (!(U[k] < U[k + 1])) continue;
+std::vector<Sample> sampleEnvelope(const Pieces& pieces, double tolerance) {
+  std::vector<Sample> samples{sampleAt(pieces, 0, pieces.start.front())};
+  for (int i = 0; i < pieces.count(); ++i) {
+    const double t0 = pieces.start[std::size_t(i)], t1 = pieces.start[std::size_t(i) + 1];
+    // The piece's own polynomial at its start (the previous piece's end
+    // agrees to rounding; at a knot of multiplicity p only in position).
+    samples.back() = sampleAt(pieces, i, samples.back().t);
     for (int g = 1; g <= kGridPerSpan; ++g) {
-      const double t = g == kGridPerSpan ? U[k + 1] : U[k] + (U[k + 1] - U[k]) * g / kGridPerSpan;
-      const Sample next = sampleAt(curve, t);
+      const double t = g == kGridPerSpan ? t1 : t0 + (t1 - t0) * g / kGridPerSpan;
+      const Sample next = sampleAt(pieces, i, t);
       const Sample prev = samples.back();
-      refine(curve, prev, next, 0, tolerance, samples);
+      refine(pieces, i, prev, next, 0, tolerance, samples);
     }
   }
   return samples;
+}
+
+SquareCorners squareCorners(const Sample& end, Vec2 from, Vec2 to, Vec2 outward) {
+  const Vec2 push = (end.disk.radius / norm(outward)) * outward;
+  return {from + push, to + push};
 }
 
 }  // namespace dbsc_detail
@@ -183,9 +194,34 @@ const Sample& largestDisk(const std::vector<Sample>& samples) {
 
 }  // namespace dbsc_detail
 
-std::vector<Vec2> outline(const DiskBSpline& curve, double tolerance) {
+namespace {
+
+// One envelope side's vertices of a closed curve, valid samples in order,
+// the seam sample at b left out where the one at a is there (the same point).
+std::vector<Vec2> loopVertices(const std::vector<const Sample*>& valid, const std::vector<Sample>& samples, bool left) {
+  std::vector<Vec2> out;
+  for (const Sample* s : valid) out.push_back(left ? s->envelope.left : s->envelope.right);
+  if (out.size() > 1 && valid.front() == &samples.front() && valid.back() == &samples.back()) out.pop_back();
+  return out;
+}
+
+void appendCap(const Sample& s, Vec2 from, Vec2 to, Vec2 outward, CapStyle cap, double tolerance,
+               std::vector<Vec2>& polygon) {
+  if (cap == CapStyle::Round) {
+    appendArc(s.disk.centre, s.disk.radius, from, to, outward, tolerance, polygon);
+  } else if (cap == CapStyle::Square && s.disk.radius > 0) {
+    const dbsc_detail::SquareCorners q = dbsc_detail::squareCorners(s, from, to, outward);
+    polygon.push_back(q.first);
+    polygon.push_back(q.second);
+  }
+}
+
+}  // namespace
+
+std::vector<std::vector<Vec2>> outlinePolygons(const DiskBSpline& curve, double tolerance, CapStyle cap) {
   dbsc_detail::checkTolerance("outline", curve, tolerance);
-  const std::vector<Sample> samples = dbsc_detail::sampleEnvelope(curve, tolerance);
+  const dbsc_detail::Pieces pieces = dbsc_detail::decompose(curve);
+  const std::vector<Sample> samples = dbsc_detail::sampleEnvelope(pieces, tolerance);
   std::vector<const Sample*> valid;
   for (const Sample& s : samples)
     if (s.envelope.valid) valid.push_back(&s);
@@ -199,17 +235,34 @@ std::vector<Vec2> outline(const DiskBSpline& curve, double tolerance) {
     polygon.push_back(start);
     appendArc(c, big->disk.radius, start, start, {0, 1}, tolerance, polygon);
     if (polygon.size() < 3) polygon.clear();
-    return polygon;
+    return {polygon};
+  }
+  if (curve.closed) {
+    std::vector<Vec2> left = loopVertices(valid, samples, true), right = loopVertices(valid, samples, false);
+    std::reverse(right.begin(), right.end());
+    return {keepBoundary(left, samples), keepBoundary(right, samples)};
   }
   for (const Sample* s : valid) polygon.push_back(s->envelope.left);
   const Sample& last = *valid.back();
-  appendArc(last.disk.centre, last.disk.radius, last.envelope.left, last.envelope.right, last.disk.dcentre,
-            tolerance, polygon);
+  appendCap(last, last.envelope.left, last.envelope.right, last.disk.dcentre, cap, tolerance, polygon);
   for (auto it = valid.rbegin(); it != valid.rend(); ++it) polygon.push_back((*it)->envelope.right);
   const Sample& first = *valid.front();
-  appendArc(first.disk.centre, first.disk.radius, first.envelope.right, first.envelope.left,
-            -1.0 * first.disk.dcentre, tolerance, polygon);
-  return keepBoundary(polygon, samples);
+  appendCap(first, first.envelope.right, first.envelope.left, -1.0 * first.disk.dcentre, cap, tolerance, polygon);
+  return {keepBoundary(polygon, samples)};
+}
+
+std::vector<Vec2> outline(const DiskBSpline& curve, double tolerance, CapStyle cap) {
+  std::vector<std::vector<Vec2>> loops = outlinePolygons(curve, tolerance, cap);
+  if (loops.size() == 1) return std::move(loops.front());
+  // Keyhole: left loop and back to its first vertex, the right loop, and the
+  // implicit closing edge from the right loop's last vertex back.
+  std::vector<Vec2> out = loops[0];
+  if (!out.empty()) out.push_back(out.front());
+  if (!loops[1].empty()) {
+    out.insert(out.end(), loops[1].begin(), loops[1].end());
+    out.push_back(loops[1].front());
+  }
+  return out;
 }
 
 }  // namespace photic

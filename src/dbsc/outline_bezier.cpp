@@ -1,137 +1,246 @@
 // The region's boundary as cubic Béziers (SPEC §5.2): Hermite segments of the
-// envelope with its exact tangents, Bézier arcs for the caps.
+// envelope with its exact tangents, Bézier arcs or straight segments for the
+// caps, one contour for an open curve and two for a closed one. Evaluation
+// runs on the curve's power-basis pieces (pieces.h), one evaluation serving
+// both envelope sides; gaps are searched for only where the no-gap test on
+// the span's Bernstein coefficients fails.
 #include <algorithm>
 #include <cmath>
 
-#include "control_points.h"
+#include "../core/parallel.h"
 #include "envelope_samples.h"
 #include "photic/dbsc/envelope.h"
 #include "photic/dbsc/outline.h"
+#include "pieces.h"
 
 namespace photic {
 
 namespace {
 
 using dbsc_detail::kPi;
-using dbsc_detail::Sample;
+using dbsc_detail::Pieces;
 
-constexpr int kMaxDepth = 16;  // halvings of a knot span's piece
+constexpr int kMaxDepth = 16;       // halvings of a knot span's piece
+constexpr int kGrid = 8;            // validity grid per span that may have a gap
+constexpr int kValidityDepth = 14;  // halvings locating where validity changes
 
-// A point of one envelope side with its derivative in t.
-struct SidePoint {
+// Both envelope sides at t with their t-derivatives: side 0 is the left,
+// side 1 the right. d/dt of c + (C/s)(-F c' ± q n), n = (E, -D),
+// q = sqrt(s - F²), s = |c'|²: the §5.2 formula differentiated with C' = F,
+// s' = 2 c'·c'', F' = r''.
+struct Frame {
   double t = 0;
-  Vec2 x, dx;
+  DiskPoint disk;
   bool valid = false;
+  Vec2 x[2], dx[2];
 };
 
-// d/dt of c + (C/s)(-F c' ± q n), n = (E, -D), q = sqrt(s - F²), s = |c'|²:
-// the §5.2 formula differentiated with C' = F, s' = 2 c'·c'', F' = r''.
-SidePoint sidePoint(const DiskBSpline& curve, double t, bool left) {
-  const DiskPoint p = dbsc_detail::evaluateValid(curve, t);
-  const EnvelopePoint e = envelopeAt(p);
-  SidePoint out;
-  out.t = t;
-  out.x = left ? e.left : e.right;
-  out.valid = e.valid;
-  if (!e.valid) return out;
+Frame frameAt(const Pieces& pieces, int piece, double t) {
+  Frame f;
+  f.t = t;
+  f.disk = pieces.at(piece, t);
+  const DiskPoint& p = f.disk;
   const double C = p.radius, F = p.dradius, dF = p.ddradius;
   const Vec2 d = p.dcentre, dd = p.ddcentre;
-  const double s = dot(d, d), ds = 2 * dot(d, dd);
-  const double q = std::sqrt(s - F * F), dq = (ds - 2 * F * dF) / (2 * q);
-  const double k = C / s, dk = (F * s - C * ds) / (s * s);
-  const double sign = left ? 1.0 : -1.0;
+  const double s = dot(d, d), disc = s - F * F;
+  f.x[0] = f.x[1] = p.centre;
+  if (!(s > 0) || !(disc > 0)) return f;
+  f.valid = true;
+  const double q = std::sqrt(disc), inverseS = 1.0 / s, ds = 2 * dot(d, dd);
+  const double dq = (0.5 * ds - F * dF) / q;
+  const double k = C * inverseS, dk = (F - k * ds) * inverseS;
   const Vec2 n{d.y, -d.x}, dn{dd.y, -dd.x};
-  const Vec2 v = (-F) * d + (sign * q) * n;
-  const Vec2 dv = (-dF) * d + (-F) * dd + sign * (dq * n + q * dn);
-  out.dx = d + dk * v + k * dv;
-  return out;
+  const Vec2 base = (-F) * d, dbase = (-dF) * d + (-F) * dd;
+  for (int side = 0; side < 2; ++side) {
+    const double sign = side == 0 ? 1.0 : -1.0;
+    const Vec2 v = base + (sign * q) * n, dv = dbase + sign * (dq * n + q * dn);
+    f.x[side] = p.centre + k * v;
+    f.dx[side] = d + dk * v + k * dv;
+  }
+  return f;
 }
 
-Vec2 bezierAt(const CubicBezier& b, double f) {
-  const double g = 1 - f;
-  return (g * g * g) * b.p0 + (3 * g * g * f) * b.p1 + (3 * g * f * f) * b.p2 + (f * f * f) * b.p3;
-}
+// Bernstein weights of the cubic at the check fractions k/8.
+struct CheckWeights {
+  double w[9][4];
+  CheckWeights() {
+    for (int k = 0; k <= 8; ++k) {
+      const double f = k / 8.0, g = 1 - f;
+      w[k][0] = g * g * g, w[k][1] = 3 * g * g * f, w[k][2] = 3 * g * f * f, w[k][3] = f * f * f;
+    }
+  }
+};
+const CheckWeights kChecks;
 
 CubicBezier straightSegment(Vec2 a, Vec2 b) { return {a, a + (1.0 / 3) * (b - a), a + (2.0 / 3) * (b - a), b}; }
 
-// Hermite segment on [a.t, b.t], halved until within the tolerance at k/8;
-// at the depth limit, or where an envelope point is missing, a straight one.
-void hermite(const DiskBSpline& curve, const SidePoint& a, const SidePoint& b, bool left, double tolerance,
-             int depth, std::vector<CubicBezier>& out) {
-  const double h = b.t - a.t;
-  const CubicBezier z{a.x, a.x + (h / 3) * a.dx, b.x - (h / 3) * b.dx, b.x};
-  bool fits = true;
-  SidePoint mid;  // k = 4, kept for the halving
-  bool haveMid = false;
-  for (int k = 1; k < 8 && fits; ++k) {
-    const SidePoint m = sidePoint(curve, a.t + h * k / 8, left);
-    if (k == 4) mid = m, haveMid = true;
-    fits = m.valid && norm(bezierAt(z, k / 8.0) - m.x) <= tolerance;
+// Hermite segments on [f[0].t, f[8].t] for the sides in `mask` (bit 0 left,
+// bit 1 right); f holds the frames at the fractions k/8. A side whose Bézier
+// is within the tolerance of f[1..7] is done; the others are halved, each
+// half inheriting five of the frames (its even fractions) and evaluating
+// four. At the depth limit, or where the midpoint has no envelope point, a
+// straight segment.
+void fitSides(const Pieces& pieces, int piece, const Frame* f, unsigned mask, double tolerance, int depth,
+              std::vector<CubicBezier>* out) {
+  const double h = f[8].t - f[0].t;
+  unsigned remaining = 0;
+  for (int side = 0; side < 2; ++side) {
+    if (!(mask & (1u << side))) continue;
+    const Vec2 a = f[0].x[side], b = f[8].x[side];
+    const CubicBezier z{a, a + (h / 3) * f[0].dx[side], b - (h / 3) * f[8].dx[side], b};
+    bool fits = true;
+    const double tolerance2 = tolerance * tolerance;
+    for (int k = 1; k < 8 && fits; ++k) {
+      const double* w = kChecks.w[k];
+      const Vec2 e = w[0] * z.p0 + w[1] * z.p1 + w[2] * z.p2 + w[3] * z.p3 - f[k].x[side];
+      fits = f[k].valid && dot(e, e) <= tolerance2;
+    }
+    if (fits) out[side].push_back(z);
+    else remaining |= 1u << side;
   }
-  if (fits) {
-    out.push_back(z);
+  if (!remaining) return;
+  if (depth >= kMaxDepth || !f[4].valid) {
+    for (int side = 0; side < 2; ++side)
+      if (remaining & (1u << side)) out[side].push_back(straightSegment(f[0].x[side], f[8].x[side]));
     return;
   }
-  if (!haveMid) mid = sidePoint(curve, a.t + 0.5 * h, left);
-  if (depth >= kMaxDepth || !mid.valid) {
-    out.push_back(straightSegment(a.x, b.x));
-    return;
+  for (int half = 0; half < 2; ++half) {
+    Frame child[9];
+    for (int j = 0; j <= 4; ++j) child[2 * j] = f[4 * half + j];
+    for (int j = 0; j < 4; ++j)
+      child[2 * j + 1] = frameAt(pieces, piece, f[0].t + h * (8.0 * half + 2 * j + 1) / 16);
+    fitSides(pieces, piece, child, remaining, tolerance, depth + 1, out);
   }
-  hermite(curve, a, mid, left, tolerance, depth + 1, out);
-  hermite(curve, mid, b, left, tolerance, depth + 1, out);
 }
 
-// One side from start to end: Hermite pieces over each run of valid samples
-// (split at knots), straight segments across the gaps between runs.
-std::vector<CubicBezier> side(const DiskBSpline& curve, const std::vector<Sample>& samples, bool left,
-                              double tolerance) {
-  std::vector<CubicBezier> out;
-  const std::vector<double>& U = curve.knots;
-  std::size_t i = 0;
-  bool haveRun = false;
-  Vec2 previousEnd;
-  while (i < samples.size()) {
-    if (!samples[i].envelope.valid) {
-      ++i;
-      continue;
+// A stretch of one piece where every sampled parameter has an envelope point
+// (t0 == t1: a single such parameter).
+struct Interval {
+  int piece = 0;
+  double t0 = 0, t1 = 0;
+};
+
+// The largest disk sampled (the region where no envelope point exists).
+struct Largest {
+  double radius = -1;
+  Vec2 centre;
+};
+
+// The intervals of piece i with an envelope point, from the grid with the
+// changes of validity located by halving.
+void sampledIntervals(const Pieces& pieces, int i, std::vector<Interval>& out, Largest& largest) {
+  const double t0 = pieces.start[std::size_t(i)], t1 = pieces.start[std::size_t(i) + 1];
+  auto validAt = [&](double t) {
+    const DiskPoint p = pieces.at(i, t);
+    if (p.radius > largest.radius) largest = {p.radius, p.centre};
+    return envelopeAt(p).valid;
+  };
+  bool previous = validAt(t0), inRun = previous;
+  double previousT = t0, runStart = t0;
+  for (int g = 1; g <= kGrid; ++g) {
+    const double t = g == kGrid ? t1 : t0 + (t1 - t0) * g / kGrid;
+    const bool now = validAt(t);
+    if (now != previous) {
+      double lo = previousT, hi = t;  // validity `previous` at lo, `now` at hi
+      for (int depth = 0; depth < kValidityDepth; ++depth) {
+        const double mid = 0.5 * (lo + hi);
+        (validAt(mid) == previous ? lo : hi) = mid;
+      }
+      if (previous) out.push_back({i, runStart, lo});  // a run ends at its last valid parameter
+      else runStart = hi;
+      inRun = now;
     }
-    std::size_t j = i;
-    while (j + 1 < samples.size() && samples[j + 1].envelope.valid) ++j;
-    std::vector<double> cuts{samples[i].t};
-    for (double u : U)
-      if (u > cuts.back() && u < samples[j].t) cuts.push_back(u);
-    cuts.push_back(samples[j].t);
-    const Vec2 start = left ? samples[i].envelope.left : samples[i].envelope.right;
-    if (haveRun) out.push_back(straightSegment(previousEnd, start));
-    for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
-      if (cuts[k] < cuts[k + 1])
-        hermite(curve, sidePoint(curve, cuts[k], left), sidePoint(curve, cuts[k + 1], left), left, tolerance, 0,
-                out);
-    previousEnd = left ? samples[j].envelope.left : samples[j].envelope.right;
-    haveRun = true;
-    i = j + 1;
+    previous = now;
+    previousT = t;
   }
-  return out;
+  if (inRun) out.push_back({i, runStart, t1});
 }
+
+// Intervals with an envelope point in parameter order, grouped into runs
+// that join at knots (one interval ending where the next starts): run r is
+// intervals[runStarts[r] .. runStarts[r + 1]).
+struct Runs {
+  std::vector<Interval> intervals;
+  std::vector<std::size_t> runStarts;
+  std::size_t count() const { return runStarts.size() - 1; }
+  const Interval& head(std::size_t r) const { return intervals[runStarts[r]]; }
+  const Interval& tail(std::size_t r) const { return intervals[runStarts[r + 1] - 1]; }
+};
+
+void validRuns(const Pieces& pieces, Largest& largest, Runs& out) {
+  out.intervals.clear();
+  out.runStarts.clear();
+  for (int i = 0; i < pieces.count(); ++i) {
+    if (dbsc_detail::noGap(pieces, i)) {
+      out.intervals.push_back({i, pieces.start[std::size_t(i)], pieces.start[std::size_t(i) + 1]});
+    } else {
+      sampledIntervals(pieces, i, out.intervals, largest);
+    }
+  }
+  for (std::size_t k = 0; k < out.intervals.size(); ++k) {
+    const bool joins = k > 0 && out.intervals[k - 1].t1 == out.intervals[k].t0 &&
+                       out.intervals[k - 1].piece + 1 == out.intervals[k].piece;
+    if (!joins) out.runStarts.push_back(k);
+  }
+  out.runStarts.push_back(out.intervals.size());
+}
+
+// Storage reused from curve to curve on one thread (the batch outlines
+// thousands of strokes; results do not depend on it).
+struct Workspace {
+  Pieces pieces;
+  Runs runs;
+  std::vector<CubicBezier> sides[2];
+};
 
 // Arc of <c; r> as outline() takes it, in pieces of at most 90° whose radial
-// error r (2/27) sin⁶(θ/4) / cos²(θ/4) (Goldapp 1991) is within the tolerance.
+// error r (2/27) sin⁶(θ/4) / cos²(θ/4) (Goldapp 1991) is within the tolerance;
+// the piece ends by rotating the start direction, one sine and cosine in all.
 void appendArcBeziers(Vec2 c, double r, Vec2 from, Vec2 to, Vec2 through, double tolerance,
                       std::vector<CubicBezier>& out) {
   if (!(r > 0)) return;
-  const auto [a0, sweep] = dbsc_detail::arcSweep(c, from, to, through);
+  const dbsc_detail::ArcSweep arc = dbsc_detail::arcSweep(c, from, to, through);
   auto error = [r](double theta) {
-    const double s = std::sin(theta / 4), co = std::cos(theta / 4);
-    return r * (2.0 / 27) * std::pow(s, 6) / (co * co);
+    const double s = std::sin(theta / 4), co = std::cos(theta / 4), s2 = s * s;
+    return r * (2.0 / 27) * s2 * s2 * s2 / (co * co);
   };
-  int n = std::max(1, int(std::ceil(std::abs(sweep) / (kPi / 2))));
-  while (error(std::abs(sweep) / n) > tolerance) ++n;
-  const double theta = sweep / n, k = (4.0 / 3) * std::tan(theta / 4);
-  auto pointAt = [&](int i) { return c + r * Vec2{std::cos(a0 + i * theta), std::sin(a0 + i * theta)}; };
-  auto tangentAt = [&](int i) { return Vec2{-std::sin(a0 + i * theta), std::cos(a0 + i * theta)}; };
+  int n = std::max(1, int(std::ceil(std::abs(arc.sweep) / (kPi / 2))));
+  while (error(std::abs(arc.sweep) / n) > tolerance) ++n;
+  const double theta = arc.sweep / n, k = (4.0 / 3) * std::tan(theta / 4) * r;
+  const double cosine = std::cos(theta), sine = std::sin(theta);
+  Vec2 v = arc.direction, p0 = from;
   for (int i = 0; i < n; ++i) {
-    const Vec2 p0 = i == 0 ? from : pointAt(i), p3 = i == n - 1 ? to : pointAt(i + 1);
-    out.push_back({p0, p0 + (k * r) * tangentAt(i), p3 - (k * r) * tangentAt(i + 1), p3});
+    const Vec2 next{cosine * v.x - sine * v.y, sine * v.x + cosine * v.y};
+    const Vec2 p3 = i == n - 1 ? to : c + r * next;
+    out.push_back({p0, p0 + k * Vec2{-v.y, v.x}, p3 - k * Vec2{-next.y, next.x}, p3});
+    v = next;
+    p0 = p3;
+  }
+}
+
+void appendStraight(Vec2 a, Vec2 b, std::vector<CubicBezier>& out) {
+  if (!(a == b)) out.push_back(straightSegment(a, b));
+}
+
+// The cap at an end frame from envelope point `from` to `to`, outward along
+// `outward` (c' at the end, -c' at the start).
+void appendCap(const Frame& e, Vec2 from, Vec2 to, Vec2 outward, CapStyle cap, double tolerance,
+               std::vector<CubicBezier>& out) {
+  const dbsc_detail::Sample s{e.t, e.disk, {}};
+  switch (cap) {
+    case CapStyle::Round:
+      appendArcBeziers(e.disk.centre, e.disk.radius, from, to, outward, tolerance, out);
+      break;
+    case CapStyle::Butt:
+      appendStraight(from, to, out);
+      break;
+    case CapStyle::Square: {
+      const dbsc_detail::SquareCorners q = dbsc_detail::squareCorners(s, from, to, outward);
+      appendStraight(from, q.first, out);
+      appendStraight(q.first, q.second, out);
+      appendStraight(q.second, to, out);
+      break;
+    }
   }
 }
 
@@ -139,35 +248,102 @@ void appendReversed(const std::vector<CubicBezier>& pieces, std::vector<CubicBez
   for (auto it = pieces.rbegin(); it != pieces.rend(); ++it) out.push_back({it->p3, it->p2, it->p1, it->p0});
 }
 
-}  // namespace
-
-std::vector<CubicBezier> outlineBeziers(const DiskBSpline& curve, double tolerance) {
-  dbsc_detail::checkTolerance("Bézier outline", curve, tolerance);
-  const std::vector<Sample> samples = dbsc_detail::sampleEnvelope(curve, tolerance);
-  const Sample* first = nullptr;
-  const Sample* last = nullptr;
-  for (const Sample& s : samples)
-    if (s.envelope.valid) {
-      if (!first) first = &s;
-      last = &s;
-    }
-  std::vector<CubicBezier> path;
-  if (!first) {
-    const Sample& big = dbsc_detail::largestDisk(samples);
-    const Vec2 c = big.disk.centre, start = c + Vec2{big.disk.radius, 0}, opposite = c - Vec2{big.disk.radius, 0};
-    appendArcBeziers(c, big.disk.radius, start, opposite, {0, 1}, tolerance, path);
-    appendArcBeziers(c, big.disk.radius, opposite, start, {0, -1}, tolerance, path);
-    return path;
-  }
-  path = side(curve, samples, true, tolerance);
-  appendArcBeziers(last->disk.centre, last->disk.radius, last->envelope.left, last->envelope.right,
-                   last->disk.dcentre, tolerance, path);
-  appendReversed(side(curve, samples, false, tolerance), path);
-  appendArcBeziers(first->disk.centre, first->disk.radius, first->envelope.right, first->envelope.left,
-                   -1.0 * first->disk.dcentre, tolerance, path);
-  // Shared endpoints exactly (they agree to rounding already).
+// Shared endpoints exactly (they agree to rounding already).
+void closeUp(BezierContour& path) {
   for (std::size_t i = 1; i < path.size(); ++i) path[i].p0 = path[i - 1].p3;
   if (!path.empty()) path.back().p3 = path.front().p0;
+}
+
+}  // namespace
+
+std::vector<BezierContour> outlineContours(const DiskBSpline& curve, double tolerance, CapStyle cap) {
+  dbsc_detail::checkTolerance("Bézier outline", curve, tolerance);
+  thread_local Workspace work;
+  const Pieces& pieces = work.pieces;
+  dbsc_detail::decompose(curve, work.pieces);
+  Largest largest;
+  validRuns(pieces, largest, work.runs);
+  const Runs& runs = work.runs;
+  if (runs.intervals.empty()) {
+    // No envelope point anywhere (every piece was sampled): the circle of
+    // the largest sampled disk.
+    const Vec2 c = largest.centre;
+    const double r = largest.radius;
+    BezierContour circle;
+    const Vec2 start = c + Vec2{r, 0}, opposite = c - Vec2{r, 0};
+    appendArcBeziers(c, r, start, opposite, {0, 1}, tolerance, circle);
+    appendArcBeziers(c, r, opposite, start, {0, -1}, tolerance, circle);
+    closeUp(circle);
+    return {circle};
+  }
+  std::vector<CubicBezier>* sides = work.sides;
+  for (int side = 0; side < 2; ++side) sides[side].clear();
+  Frame first, last, previousEnd;
+  for (std::size_t r = 0; r < runs.count(); ++r) {
+    const Interval& head = runs.head(r);
+    const Frame start = frameAt(pieces, head.piece, head.t0);
+    if (r == 0) first = start;
+    else
+      for (int side = 0; side < 2; ++side) appendStraight(previousEnd.x[side], start.x[side], sides[side]);
+    for (std::size_t k = runs.runStarts[r]; k < runs.runStarts[r + 1]; ++k) {
+      const Interval& v = runs.intervals[k];
+      if (!(v.t0 < v.t1)) continue;
+      // The previous interval's end frame serves again where the curve is C²
+      // across the knot between them (same position, tangent and c'', r'').
+      Frame f[9];
+      const bool reuse = k > runs.runStarts[r] && runs.intervals[k - 1].t0 < runs.intervals[k - 1].t1 &&
+                         pieces.smooth[std::size_t(v.piece) - 1];
+      f[0] = k == runs.runStarts[r] ? start : reuse ? previousEnd : frameAt(pieces, v.piece, v.t0);
+      for (int j = 1; j <= 8; ++j) f[j] = frameAt(pieces, v.piece, j == 8 ? v.t1 : v.t0 + (v.t1 - v.t0) * j / 8);
+      fitSides(pieces, v.piece, f, 3u, tolerance, 0, sides);
+      previousEnd = f[8];
+    }
+    const Interval& tail = runs.tail(r);
+    if (!(tail.t0 < tail.t1)) previousEnd = frameAt(pieces, tail.piece, tail.t1);
+  }
+  last = previousEnd;
+  if (curve.closed) {
+    // Loops: the last run joins the first across the seam unless it runs
+    // through it (then the two points are the same).
+    const bool throughSeam = runs.intervals.front().t0 == pieces.start.front() &&
+                             runs.intervals.back().t1 == pieces.start.back();
+    if (!throughSeam)
+      for (int side = 0; side < 2; ++side) appendStraight(last.x[side], first.x[side], sides[side]);
+    BezierContour left = sides[0], right;
+    appendReversed(sides[1], right);
+    closeUp(left);
+    closeUp(right);
+    std::vector<BezierContour> out;
+    for (BezierContour* loop : {&left, &right})
+      if (!loop->empty()) out.push_back(std::move(*loop));
+    return out;
+  }
+  BezierContour path;
+  path.reserve(sides[0].size() + sides[1].size() + 8);
+  path = sides[0];
+  appendCap(last, last.x[0], last.x[1], last.disk.dcentre, cap, tolerance, path);
+  appendReversed(sides[1], path);
+  appendCap(first, first.x[1], first.x[0], -1.0 * first.disk.dcentre, cap, tolerance, path);
+  closeUp(path);
+  return {path};
+}
+
+std::vector<std::vector<BezierContour>> outlineContours(const std::vector<DiskBSpline>& curves, double tolerance,
+                                                       CapStyle cap) {
+  std::vector<std::vector<BezierContour>> out(curves.size());
+  detail::parallelFor(curves.size(), 16, [&](std::size_t i) { out[i] = outlineContours(curves[i], tolerance, cap); });
+  return out;
+}
+
+BezierContour outlineBeziers(const DiskBSpline& curve, double tolerance, CapStyle cap) {
+  std::vector<BezierContour> contours = outlineContours(curve, tolerance, cap);
+  if (contours.size() == 1) return std::move(contours.front());
+  // Two loops: a bridge from the first loop's start to the second's and back.
+  BezierContour path = contours[0];
+  const Vec2 a = contours[0].front().p0, b = contours[1].front().p0;
+  path.push_back(straightSegment(a, b));
+  path.insert(path.end(), contours[1].begin(), contours[1].end());
+  path.push_back(straightSegment(b, a));
   return path;
 }
 

@@ -1,5 +1,6 @@
 // Triangulation of a disk B-spline curve's region over its (t, u)
-// parameterisation (SPEC §5.3): a strip along t, fans at the round caps.
+// parameterisation (SPEC §5.3): a strip along t (closed round the loop for a
+// closed curve), fans at round caps, pushed rows at square caps.
 #include "envelope_samples.h"
 #include "photic/dbsc/envelope.h"
 #include "photic/dbsc/outline.h"
@@ -39,9 +40,60 @@ void fan(StrokeMesh& mesh, const Sample& s, int centre, int from, int to, double
 
 }  // namespace
 
-StrokeMesh triangulate(const DiskBSpline& curve, double tolerance) {
+namespace {
+
+// The strip's rows (kColumns vertices each) at the given samples, quads
+// between consecutive rows; `wrap` joins the last row to the first as well.
+void strip(StrokeMesh& mesh, const std::vector<const Sample*>& rows, bool wrap) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Sample& s = *rows[i];
+    for (int j = 0; j < kColumns; ++j) {
+      const double u = -1 + 2.0 * j / (kColumns - 1);
+      addVertex(mesh, dbsc_detail::interiorPoint(s.disk, s.envelope, u), s.t, u);
+    }
+  }
+  const int count = int(rows.size());
+  for (int i = 1; i < count + (wrap ? 1 : 0); ++i) {
+    const int base = (i - 1) * kColumns, next = (i % count) * kColumns;
+    for (int j = 0; j + 1 < kColumns; ++j) {
+      const int a = base + j, b = next + j, c = b + 1, d = a + 1;
+      addTriangle(mesh, a, c, b);
+      addTriangle(mesh, a, d, c);
+    }
+  }
+}
+
+// A square cap: the row starting at vertex `row` pushed out by r along
+// `outward`, and two triangles per pair of neighbours, oriented as the strip
+// (the pushed row is the next row at the end, the previous one at the start).
+void squareCap(StrokeMesh& mesh, const Sample& s, int row, Vec2 outward, bool atEnd) {
+  if (!(s.disk.radius > 0)) return;
+  const Vec2 push = (s.disk.radius / norm(outward)) * outward;
+  const int pushed = int(mesh.positions.size());
+  for (int j = 0; j < kColumns; ++j) {
+    const Vec2 tu = mesh.tu[std::size_t(row + j)];
+    addVertex(mesh, mesh.positions[std::size_t(row + j)] + push, tu.x, tu.y);
+  }
+  const int from = atEnd ? row : pushed, to = atEnd ? pushed : row;
+  for (int j = 0; j + 1 < kColumns; ++j) {
+    const int a = from + j, b = to + j, c = b + 1, d = a + 1;
+    addTriangle(mesh, a, c, b);
+    addTriangle(mesh, a, d, c);
+  }
+}
+
+}  // namespace
+
+StrokeMesh triangulate(const DiskBSpline& curve, double tolerance, CapStyle cap) {
   dbsc_detail::checkTolerance("triangulation", curve, tolerance);
-  const std::vector<Sample> samples = dbsc_detail::sampleEnvelope(curve, tolerance);
+  const dbsc_detail::Pieces pieces = dbsc_detail::decompose(curve);
+  std::vector<Sample> samples = dbsc_detail::sampleEnvelope(pieces, tolerance);
+  if (curve.closed) {
+    // The seam row at b: the positions of the row at a, t = b.
+    const double b = samples.back().t;
+    samples.back() = samples.front();
+    samples.back().t = b;
+  }
   StrokeMesh mesh;
   std::vector<const Sample*> rows;
   for (const Sample& s : samples)
@@ -56,25 +108,21 @@ StrokeMesh triangulate(const DiskBSpline& curve, double tolerance) {
     fan(mesh, big, centre, left, right, 0, 1, {0, -1}, tolerance);
     return mesh;
   }
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Sample& s = *rows[i];
-    for (int j = 0; j < kColumns; ++j) {
-      const double u = -1 + 2.0 * j / (kColumns - 1);
-      addVertex(mesh, dbsc_detail::interiorPoint(s.disk, s.envelope, u), s.t, u);
-    }
-    if (i == 0) continue;
-    const int base = int(i - 1) * kColumns;
-    for (int j = 0; j + 1 < kColumns; ++j) {
-      const int a = base + j, b = base + kColumns + j, c = b + 1, d = a + 1;
-      addTriangle(mesh, a, c, b);
-      addTriangle(mesh, a, d, c);
-    }
-  }
+  // A closed curve whose seam has no envelope point joins its last row to
+  // its first across the gap.
+  const bool wrap = curve.closed && !(rows.front() == &samples.front() && rows.back() == &samples.back());
+  strip(mesh, rows, wrap);
   mesh.stripVertices = int(mesh.positions.size());
+  if (curve.closed) return mesh;
   const int lastRow = int(rows.size() - 1) * kColumns;
   const Sample &first = *rows.front(), &last = *rows.back();
-  fan(mesh, last, lastRow + 2, lastRow + kColumns - 1, lastRow, 1, -1, last.disk.dcentre, tolerance);
-  fan(mesh, first, 2, 0, kColumns - 1, -1, 1, -1.0 * first.disk.dcentre, tolerance);
+  if (cap == CapStyle::Round) {
+    fan(mesh, last, lastRow + 2, lastRow + kColumns - 1, lastRow, 1, -1, last.disk.dcentre, tolerance);
+    fan(mesh, first, 2, 0, kColumns - 1, -1, 1, -1.0 * first.disk.dcentre, tolerance);
+  } else if (cap == CapStyle::Square) {
+    squareCap(mesh, last, lastRow, last.disk.dcentre, true);
+    squareCap(mesh, first, 0, -1.0 * first.disk.dcentre, false);
+  }
   return mesh;
 }
 

@@ -51,6 +51,49 @@ inline DiskBSpline straight(double length, const std::vector<double>& radii) {
   return c;
 }
 
+// Derivatives 0..3 of the centre at `knot` from one side, extrapolated from
+// t0 (inside the span on that side) by Taylor's formula, exact for cubics;
+// the third derivative is the (constant) slope of the second over [t0, t1].
+inline std::vector<Vec2> sideDerivatives(const DiskBSpline& c, double knot, double t0, double t1) {
+  const DiskPoint p0 = evaluate(c, t0), p1 = evaluate(c, t1);
+  const Vec2 d3 = (1.0 / (t1 - t0)) * (p1.ddcentre - p0.ddcentre);
+  const double h = knot - t0;
+  return {p0.centre + h * p0.dcentre + (h * h / 2) * p0.ddcentre + (h * h * h / 6) * d3,
+          p0.dcentre + h * p0.ddcentre + (h * h / 2) * d3, p0.ddcentre + h * d3, d3};
+}
+
+// A closed cubic: 8 control disks round an uneven loop, uneven knots, radii
+// changing slower than the centre moves (the envelope exists everywhere).
+inline DiskBSpline closedCurve() {
+  DiskBSpline c;
+  c.degree = 3;
+  c.closed = true;
+  c.knots = {0, 0.6, 1.5, 2.1, 3.0, 3.4, 4.5, 5.2, 6.0};
+  c.disks = {{{10, 0}, 0.8},  {{7, 6}, 1.0},   {{0, 9}, 0.6}, {{-6, 7}, 1.2},
+             {{-10, 0}, 0.9}, {{-7, -6}, 0.7}, {{0, -9}, 1.1}, {{7, -7}, 0.5}};
+  return c;
+}
+
+// `count` disks of radius r on the circle of radius R (counter-clockwise in
+// y-up axes), starting at angle `phase`.
+inline void circleData(double R, double r, int count, std::vector<Vec2>& points, std::vector<double>& radii,
+                       double phase = 0) {
+  for (int k = 0; k < count; ++k) {
+    const double a = phase + 2 * kPi * k / count;
+    points.push_back({R * std::cos(a), R * std::sin(a)});
+    radii.push_back(r);
+  }
+}
+
+// Closed cubic interpolation through circleData: a ring of inner radius
+// R - r and outer R + r, closely.
+inline DiskBSpline circleOfDisks(double R, double r, int count) {
+  std::vector<Vec2> points;
+  std::vector<double> radii;
+  circleData(R, r, count, points, radii);
+  return interpolateDisks(points, radii, 3, Parameterization::ChordLength, true);
+}
+
 inline std::vector<double> samples(double a, double b, int count) {
   std::vector<double> t;
   for (int i = 0; i < count; ++i) t.push_back(a + (b - a) * i / (count - 1));

@@ -16,6 +16,7 @@
 
 using namespace photic;
 using photic::test::samples;
+using photic::test::sideDerivatives;
 
 namespace {
 
@@ -25,17 +26,6 @@ double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 double difference(const DiskBSpline& a, const DiskBSpline& b, double t) {
   const DiskPoint pa = evaluate(a, t), pb = evaluate(b, t);
   return std::max(norm(pa.centre - pb.centre), std::abs(pa.radius - pb.radius));
-}
-
-// Derivatives 0..3 of the centre at t from one side of a knot, extrapolated
-// from t0 inside the span by Taylor's formula, exact for cubics; the third
-// derivative is the (constant) slope of the second on the span.
-std::vector<Vec2> sideDerivatives(const DiskBSpline& c, double knot, double t0, double t1) {
-  const DiskPoint p0 = evaluate(c, t0), p1 = evaluate(c, t1);
-  const Vec2 d3 = (1.0 / (t1 - t0)) * (p1.ddcentre - p0.ddcentre);
-  const double h = knot - t0;
-  return {p0.centre + h * p0.dcentre + (h * h / 2) * p0.ddcentre + (h * h * h / 6) * d3,
-          p0.dcentre + h * p0.ddcentre + (h * h / 2) * d3, p0.ddcentre + h * d3, d3};
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "curves.h"
+#include "measure.h"
 #include "photic/dbsc/envelope.h"
 #include "photic/dbsc/outline.h"
 
@@ -16,21 +17,6 @@ using namespace photic;
 using namespace photic::test;
 
 namespace {
-
-Vec2 bezierAt(const CubicBezier& b, double f) {
-  const double g = 1 - f;
-  return (g * g * g) * b.p0 + (3 * g * g * f) * b.p1 + (3 * g * f * f) * b.p2 + (f * f * f) * b.p3;
-}
-
-// Green's theorem on a closed cubic path, exact: ½∮(x dy - y dx) per segment
-// is (6 P0×P1 + 3 P0×P2 + P0×P3 + 3 P1×P2 + 3 P1×P3 + 6 P2×P3) / 20.
-double pathArea(const std::vector<CubicBezier>& path) {
-  double a = 0;
-  for (const CubicBezier& b : path)
-    a += (6 * cross(b.p0, b.p1) + 3 * cross(b.p0, b.p2) + cross(b.p0, b.p3) + 3 * cross(b.p1, b.p2) +
-          3 * cross(b.p1, b.p3) + 6 * cross(b.p2, b.p3)) / 20;
-  return a;
-}
 
 double distanceToSegment(Vec2 x, Vec2 a, Vec2 b) {
   const Vec2 ab = b - a;
@@ -71,87 +57,6 @@ DiskBSpline uShape() {
   c.knots = {0, 0, 0, 0, 1.0 / 3, 2.0 / 3, 1, 1, 1, 1};
   c.disks = {{{0, 0}, 0.8}, {{0, 8}, 0.8}, {{2, 11}, 1.0}, {{5, 11}, 0.6}, {{7, 8}, 0.9}, {{7, 0}, 0.7}};
   return c;
-}
-
-bool closedAndContinuous(const std::vector<CubicBezier>& path) {
-  if (path.empty() || !(path.back().p3 == path.front().p0)) return false;
-  for (std::size_t i = 1; i < path.size(); ++i)
-    if (!(path[i].p0 == path[i - 1].p3)) return false;
-  return true;
-}
-
-double meshArea(const StrokeMesh& m, double* smallest = nullptr) {
-  double total = 0, least = 1e300;
-  for (std::size_t i = 0; i + 2 < m.triangles.size(); i += 3) {
-    const Vec2 a = m.positions[std::size_t(m.triangles[i])], b = m.positions[std::size_t(m.triangles[i + 1])],
-               c = m.positions[std::size_t(m.triangles[i + 2])];
-    const double area = 0.5 * cross(b - a, c - a);
-    total += area;
-    least = std::min(least, area);
-  }
-  if (smallest) *smallest = least;
-  return total;
-}
-
-// Cells of a grid filled by the mesh (cell centre inside a triangle), then
-// 4-connected components of filled cells and of empty cells off the border.
-struct Topology {
-  int filledComponents = 0, holes = 0, filledCells = 0;
-};
-
-Topology rasterTopology(const StrokeMesh& m, int resolution) {
-  Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
-  for (Vec2 p : m.positions) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-  }
-  const double cell = std::max(hi.x - lo.x, hi.y - lo.y) / resolution;
-  lo = lo - Vec2{2 * cell, 2 * cell};
-  const int w = int((hi.x - lo.x) / cell) + 3, h = int((hi.y - lo.y) / cell) + 3;
-  std::vector<char> filled(std::size_t(w * h), 0);
-  for (std::size_t i = 0; i + 2 < m.triangles.size(); i += 3) {
-    const Vec2 v[3] = {m.positions[std::size_t(m.triangles[i])], m.positions[std::size_t(m.triangles[i + 1])],
-                       m.positions[std::size_t(m.triangles[i + 2])]};
-    const int x0 = int((std::min({v[0].x, v[1].x, v[2].x}) - lo.x) / cell),
-              x1 = int((std::max({v[0].x, v[1].x, v[2].x}) - lo.x) / cell),
-              y0 = int((std::min({v[0].y, v[1].y, v[2].y}) - lo.y) / cell),
-              y1 = int((std::max({v[0].y, v[1].y, v[2].y}) - lo.y) / cell);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        const Vec2 p = lo + Vec2{(x + 0.5) * cell, (y + 0.5) * cell};
-        const double e0 = cross(v[1] - v[0], p - v[0]), e1 = cross(v[2] - v[1], p - v[1]),
-                     e2 = cross(v[0] - v[2], p - v[2]);
-        if ((e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0)) filled[std::size_t(y * w + x)] = 1;
-      }
-  }
-  Topology out;
-  std::vector<char> seen(filled.size(), 0);
-  for (int start = 0; start < w * h; ++start) {
-    if (seen[std::size_t(start)]) continue;
-    const char kind = filled[std::size_t(start)];
-    bool border = false;
-    std::vector<int> stack{start};
-    seen[std::size_t(start)] = 1;
-    while (!stack.empty()) {
-      const int k = stack.back();
-      stack.pop_back();
-      const int x = k % w, y = k / w;
-      out.filledCells += kind;
-      if (x == 0 || y == 0 || x == w - 1 || y == h - 1) border = true;
-      const int next[4][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}};
-      for (const auto& n : next) {
-        if (n[0] < 0 || n[1] < 0 || n[0] >= w || n[1] >= h) continue;
-        const int q = n[1] * w + n[0];
-        if (!seen[std::size_t(q)] && filled[std::size_t(q)] == kind) {
-          seen[std::size_t(q)] = 1;
-          stack.push_back(q);
-        }
-      }
-    }
-    if (kind) ++out.filledComponents;
-    else if (!border) ++out.holes;
-  }
-  return out;
 }
 
 }  // namespace

@@ -49,22 +49,23 @@ void BM_dbsc_envelope_beziers(benchmark::State& state) {
   state.counters["beziers_per_stroke"] = double(segments) / double(strokes.size());
 }
 
-void BM_dbsc_envelope_serial(benchmark::State& state) {
+// One stroke after another on this thread.
+template <class Outline>
+void eachStroke(benchmark::State& state, Outline outlineOf) {
   const std::vector<DiskBSpline> strokes = randomDiskStrokes(int(state.range(0)));
   for (auto _ : state)
     for (const DiskBSpline& s : strokes) {
-      const std::vector<BezierContour> contours = outlineContours(s, 0.25);
-      benchmark::DoNotOptimize(contours.data());
+      const auto result = outlineOf(s);
+      benchmark::DoNotOptimize(result.data());
     }
 }
 
+void BM_dbsc_envelope_serial(benchmark::State& state) {
+  eachStroke(state, [](const DiskBSpline& s) { return outlineContours(s, 0.25); });
+}
+
 void BM_dbsc_envelope_polygons(benchmark::State& state) {
-  const std::vector<DiskBSpline> strokes = randomDiskStrokes(int(state.range(0)));
-  for (auto _ : state)
-    for (const DiskBSpline& s : strokes) {
-      const std::vector<Vec2> polygon = outline(s, 0.25);
-      benchmark::DoNotOptimize(polygon.data());
-    }
+  eachStroke(state, [](const DiskBSpline& s) { return outline(s, 0.25); });
 }
 
 const int registered = [] {

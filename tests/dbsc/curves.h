@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <string>
 #include <vector>
 
+#include "photic/core/error.h"
 #include "photic/dbsc/bspline.h"
+#include "photic/dbsc/envelope.h"
 
 namespace photic::test {
 
@@ -98,6 +101,39 @@ inline std::vector<double> samples(double a, double b, int count) {
   std::vector<double> t;
   for (int i = 0; i < count; ++i) t.push_back(a + (b - a) * i / (count - 1));
   return t;
+}
+
+// The message of the ParameterError that f throws ("" if none).
+template <class F>
+std::string errorOf(F f) {
+  try {
+    f();
+  } catch (const ParameterError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The envelope's defining conditions |x - c| = r and (x - c)·c' = -r r' at
+// `count` parameters over [a, b]: the largest violations and how many t have
+// envelope points.
+struct EnvelopeConditions {
+  double distance = 0, tangency = 0;
+  int valid = 0;
+};
+inline EnvelopeConditions envelopeConditions(const DiskBSpline& c, int count) {
+  EnvelopeConditions out;
+  for (double t : samples(startParameter(c), endParameter(c), count)) {
+    const DiskPoint p = evaluate(c, t);
+    const EnvelopePoint e = envelopeAt(c, t);
+    if (!e.valid) continue;
+    ++out.valid;
+    for (Vec2 x : {e.left, e.right}) {
+      out.distance = std::max(out.distance, std::abs(norm(x - p.centre) - p.radius));
+      out.tangency = std::max(out.tangency, std::abs(dot(x - p.centre, p.dcentre) + p.radius * p.dradius));
+    }
+  }
+  return out;
 }
 
 }  // namespace photic::test

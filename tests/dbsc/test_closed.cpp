@@ -24,15 +24,6 @@ double difference(const DiskPoint& a, const DiskPoint& b) {
   return std::max(norm(a.centre - b.centre), std::abs(a.radius - b.radius));
 }
 
-template <class F>
-std::string errorOf(F f) {
-  try {
-    f();
-  } catch (const ParameterError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 // An uneven loop of data disks (an ellipse with a wobble), radii varying.
 void loopData(int count, std::vector<Vec2>& points, std::vector<double>& radii) {
@@ -72,35 +63,27 @@ double dataError(const DiskBSpline& c, const std::vector<Vec2>& points, const st
 }  // namespace
 
 TEST(DbscClosed, ValidateNamesTheProblem) {
-  const DiskBSpline good = closedCurve();
-  EXPECT_NO_THROW(validate(good));
+  EXPECT_NO_THROW(validate(closedCurve()));
+  // Each case: the message, and the change to the good closed curve.
   struct Case {
     std::string expected;
-    DiskBSpline curve;
+    void (*change)(DiskBSpline&);
   };
-  std::vector<Case> cases;
-  DiskBSpline c = good;
-  c.disks.resize(3);
-  c.knots = {0, 1, 2, 3};
-  cases.push_back({"disk B-spline: needs at least degree+1 = 4 control disks, got 3", c});
-  c = good;
-  c.knots.pop_back();
-  cases.push_back({"disk B-spline: a closed curve needs control disks + 1 = 9 knots, got 8", c});
-  c = good;
-  c.knots[7] = 6.0;
-  cases.push_back({"disk B-spline: closed curve: knot 7 must be below the period's end 6 (repeat the first knot for a "
-                   "multiple seam knot)", c});
-  c = good;
-  c.knots = {0, 1, 1, 1, 1, 2, 3, 4, 5};
-  cases.push_back({"disk B-spline: knot 1 repeated more than degree = 3 times", c});
-  c = good;
-  c.knots[3] = 1.0;
-  cases.push_back({"disk B-spline: knots must be non-decreasing, knot 3 = 1 < 1.5", c});
-  c = good;
-  c.disks[5].radius = -0.1;
-  cases.push_back({"disk B-spline: negative radius -0.1 at control disk 5", c});
+  const std::vector<Case> cases = {
+      {"disk B-spline: needs at least degree+1 = 4 control disks, got 3",
+       [](DiskBSpline& c) { c.disks.resize(3), c.knots = {0, 1, 2, 3}; }},
+      {"disk B-spline: a closed curve needs control disks + 1 = 9 knots, got 8", [](DiskBSpline& c) { c.knots.pop_back(); }},
+      {"disk B-spline: closed curve: knot 7 must be below the period's end 6 (repeat the first knot for a multiple seam "
+       "knot)", [](DiskBSpline& c) { c.knots[7] = 6.0; }},
+      {"disk B-spline: knot 1 repeated more than degree = 3 times",
+       [](DiskBSpline& c) { c.knots = {0, 1, 1, 1, 1, 2, 3, 4, 5}; }},
+      {"disk B-spline: knots must be non-decreasing, knot 3 = 1 < 1.5", [](DiskBSpline& c) { c.knots[3] = 1.0; }},
+      {"disk B-spline: negative radius -0.1 at control disk 5", [](DiskBSpline& c) { c.disks[5].radius = -0.1; }},
+  };
   for (const Case& k : cases) {
-    const std::string got = errorOf([&] { validate(k.curve); });
+    DiskBSpline c = closedCurve();
+    k.change(c);
+    const std::string got = errorOf([&] { validate(c); });
     std::printf("validate closed: %s\n", got.c_str());
     EXPECT_EQ(got, k.expected);
   }
@@ -138,24 +121,15 @@ TEST(DbscClosed, EvaluationIsPeriodicAndSmoothAcrossTheSeam) {
 
 TEST(DbscClosed, EnvelopeConditionsRoundTheLoop) {
   const DiskBSpline c = closedCurve();
-  double worstDistance = 0, worstTangent = 0;
-  int valid = 0;
-  for (double t : samples(startParameter(c), endParameter(c), 2001)) {
-    const DiskPoint p = evaluate(c, t);
-    const EnvelopePoint e = envelopeAt(c, t);
-    if (!e.valid) continue;
-    ++valid;
-    for (Vec2 x : {e.left, e.right}) {
-      worstDistance = std::max(worstDistance, std::abs(norm(x - p.centre) - p.radius));
-      worstTangent = std::max(worstTangent, std::abs(dot(x - p.centre, p.dcentre) + p.radius * p.dradius));
-    }
-    EXPECT_LT(norm(interiorPoint(c, t, 1) - e.left), 1e-12);
-  }
-  std::printf("closed curve, %d valid of 2001 t: max ||x - c| - r| = %.2e, max |(x - c).c' + r r'| = %.2e\n", valid,
-              worstDistance, worstTangent);
-  EXPECT_EQ(valid, 2001);
-  EXPECT_LT(worstDistance, 1e-9);
-  EXPECT_LT(worstTangent, 1e-9);
+  const EnvelopeConditions e = envelopeConditions(c, 2001);
+  double interior = 0;
+  for (double t : samples(-3, 9, 101)) interior = std::max(interior, norm(interiorPoint(c, t, 1) - envelopeAt(c, t).left));
+  std::printf("closed curve, %d valid of 2001 t: max ||x - c| - r| = %.2e, max |(x - c).c' + r r'| = %.2e, max "
+              "|interiorPoint(t, 1) - left| = %.2e\n", e.valid, e.distance, e.tangency, interior);
+  EXPECT_EQ(e.valid, 2001);
+  EXPECT_LT(e.distance, 1e-9);
+  EXPECT_LT(e.tangency, 1e-9);
+  EXPECT_LT(interior, 1e-12);
 }
 
 TEST(DbscClosed, InterpolationReproducesItsData) {

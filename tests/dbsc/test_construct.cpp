@@ -13,6 +13,7 @@
 #include "photic/dbsc/envelope.h"
 
 using namespace photic;
+using photic::test::errorOf;
 
 namespace {
 
@@ -55,16 +56,6 @@ double dataError(const DiskBSpline& c, const Data& d, Parameterization kind) {
   return worst;
 }
 
-// The message of the ParameterError that f throws ("" if none).
-template <class F>
-std::string errorOf(F f) {
-  try {
-    f();
-  } catch (const ParameterError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 }  // namespace
 

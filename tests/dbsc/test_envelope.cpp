@@ -84,24 +84,12 @@ TEST(DbscEnvelope, ConstantRadiusIsTheOffsetCurve) {
 }
 
 TEST(DbscEnvelope, EnvelopeConditionsOnAVariableRadius) {
-  const DiskBSpline c = test::sampleCurve();
-  double worstDistance = 0, worstTangent = 0;
-  int valid = 0;
-  for (double t : samples(0, 4, 2001)) {
-    const DiskPoint p = evaluate(c, t);
-    const EnvelopePoint e = envelopeAt(c, t);
-    if (!e.valid) continue;
-    ++valid;
-    for (Vec2 x : {e.left, e.right}) {
-      worstDistance = std::max(worstDistance, std::abs(norm(x - p.centre) - p.radius));
-      worstTangent = std::max(worstTangent, std::abs(dot(x - p.centre, p.dcentre) + p.radius * p.dradius));
-    }
-  }
+  const EnvelopeConditions e = envelopeConditions(test::sampleCurve(), 2001);
   std::printf("variable radius, %d valid of 2001 t: max ||x - c| - r| = %.2e, max |(x - c).c' + r r'| = %.2e\n",
-              valid, worstDistance, worstTangent);
-  EXPECT_EQ(valid, 2001);
-  EXPECT_LT(worstDistance, 1e-9);
-  EXPECT_LT(worstTangent, 1e-9);
+              e.valid, e.distance, e.tangency);
+  EXPECT_EQ(e.valid, 2001);
+  EXPECT_LT(e.distance, 1e-9);
+  EXPECT_LT(e.tangency, 1e-9);
 }
 
 TEST(DbscEnvelope, InteriorPointsRunFromCentreToEnvelope) {

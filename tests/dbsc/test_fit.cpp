@@ -65,15 +65,6 @@ void penStroke(int n, unsigned seed, std::vector<Vec2>& points, std::vector<doub
   }
 }
 
-template <class F>
-std::string errorOf(F f) {
-  try {
-    f();
-  } catch (const ParameterError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 }  // namespace
 

@@ -73,17 +73,24 @@ double angleOf(Vec2 v) { return std::atan2(v.y, v.x); }
 
 ArcSweep arcSweep(Vec2 c, Vec2 from, Vec2 to, Vec2 through) {
   const Vec2 v = from - c, w = to - c;
-  auto wrap = [](double a) { return a < 0 ? a + 2 * kPi : a; };
   auto cross = [](Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; };
-  // Angles from v counter-clockwise in [0, 2π).
-  const double ccw = wrap(std::atan2(cross(v, w), dot(v, w))), toThrough = wrap(std::atan2(cross(v, through), dot(v, through)));
+  // φ: the angle from v to w counter-clockwise, in [0, 2π). `through` lies on
+  // that arc when it is in the wedge from v to w (φ <= π), or not strictly
+  // inside the wedge from w back to v (φ > π).
+  double ccw = std::atan2(cross(v, w), dot(v, w));
+  if (ccw < 0) ccw += 2 * kPi;
+  bool onArc;
+  if (ccw == 0) onArc = cross(v, through) == 0 && dot(v, through) > 0;
+  else if (ccw <= kPi) onArc = cross(v, through) >= 0 && cross(through, w) >= 0;
+  else onArc = !(cross(w, through) > 0 && cross(through, v) > 0);
   const double length = norm(v);
-  return {angleOf(v), length > 0 ? (1.0 / length) * v : Vec2{1, 0}, toThrough <= ccw ? ccw : ccw - 2 * kPi};
+  return {length > 0 ? (1.0 / length) * v : Vec2{1, 0}, onArc ? ccw : ccw - 2 * kPi};
 }
 
 void appendArc(Vec2 c, double r, Vec2 from, Vec2 to, Vec2 through, double tolerance, std::vector<Vec2>& out) {
   if (!(r > 0)) return;
-  const auto [a0, direction, sweep] = arcSweep(c, from, to, through);
+  const auto [direction, sweep] = arcSweep(c, from, to, through);
+  const double a0 = angleOf(direction);
   const double step = std::min(2 * std::acos(std::max(-1.0, 1 - tolerance / r)), kPi / 2);
   const int steps = std::max(1, int(std::ceil(std::abs(sweep) / step)));
   for (int i = 1; i < steps; ++i) {

@@ -38,10 +38,9 @@ std::vector<Sample> sampleEnvelope(const Pieces& pieces, double tolerance);
 const Sample& largestDisk(const std::vector<Sample>& samples);
 
 // The arc of a circle centred at c from `from` to `to` going the way round
-// that passes direction `through`: start angle, the unit vector from c
-// towards `from`, and the signed sweep in radians.
+// that passes direction `through`: the unit vector from c towards `from`,
+// and the signed sweep in radians.
 struct ArcSweep {
-  double start = 0;
   Vec2 direction;
   double sweep = 0;
 };

@@ -193,21 +193,25 @@ struct Workspace {
   std::vector<CubicBezier> sides[2];
 };
 
-// Arc of <c; r> as outline() takes it, in pieces of at most 90° whose radial
-// error r (2/27) sin⁶(θ/4) / cos²(θ/4) (Goldapp 1991) is within the tolerance;
-// the piece ends by rotating the start direction, one sine and cosine in all.
+// Arc of <c; r> as outline() takes it, in n pieces of θ = sweep / n, at most
+// 90°, whose radial error r (2/27) sin⁶(θ/4) / cos²(θ/4) (Goldapp 1991) is
+// bounded by r (2/27) (θ/4)⁶ / cos²(π/8) <= tolerance (sin x <= x, and
+// θ/4 <= π/8). The piece ends come from rotating the start direction by θ;
+// cos θ, sin θ and the handle length 4/3·tan(θ/4) all from one sine and
+// cosine of θ/2.
 void appendArcBeziers(Vec2 c, double r, Vec2 from, Vec2 to, Vec2 through, double tolerance,
                       std::vector<CubicBezier>& out) {
   if (!(r > 0)) return;
   const dbsc_detail::ArcSweep arc = dbsc_detail::arcSweep(c, from, to, through);
-  auto error = [r](double theta) {
-    const double s = std::sin(theta / 4), co = std::cos(theta / 4), s2 = s * s;
-    return r * (2.0 / 27) * s2 * s2 * s2 / (co * co);
+  const double cos2PiOver8 = 0.5 + 0.25 * std::sqrt(2.0);
+  auto bound = [&](double theta) {
+    const double x = theta / 4, x2 = x * x;
+    return r * (2.0 / 27) * x2 * x2 * x2 / cos2PiOver8;
   };
   int n = std::max(1, int(std::ceil(std::abs(arc.sweep) / (kPi / 2))));
-  while (error(std::abs(arc.sweep) / n) > tolerance) ++n;
-  const double theta = arc.sweep / n, k = (4.0 / 3) * std::tan(theta / 4) * r;
-  const double cosine = std::cos(theta), sine = std::sin(theta);
+  while (bound(std::abs(arc.sweep) / n) > tolerance) ++n;
+  const double half = arc.sweep / n / 2, ch = std::cos(half), sh = std::sin(half);
+  const double cosine = ch * ch - sh * sh, sine = 2 * sh * ch, k = (4.0 / 3) * (sh / (1 + ch)) * r;
   Vec2 v = arc.direction, p0 = from;
   for (int i = 0; i < n; ++i) {
     const Vec2 next{cosine * v.x - sine * v.y, sine * v.x + cosine * v.y};

@@ -25,8 +25,11 @@ double binomial(int n, int k) {
 // (j = 0..r) come from level r - 1's with j (argument u) or j - 1
 // (argument v), Σ_r (r + 1)(p + 1 - r) steps in all. prev and cur hold
 // (p + 1)² points each (index j·(p + 1) + i).
-void bezierPoints(int p, const double* L, const Vec3* d, Vec3* prev, Vec3* cur, double* inverse, Vec3* out) {
-  const int w = p + 1;
+// P > 0 fixes the degree at compile time (the loops unroll); P = 0 reads it
+// from `degree`.
+template <int P>
+void bezierPoints(int degree, const double* L, const Vec3* d, Vec3* prev, Vec3* cur, double* inverse, Vec3* out) {
+  const int p = P > 0 ? P : degree, w = p + 1;
   const double u = L[p], v = L[p + 1];
   for (int i = 0; i <= p; ++i) prev[i] = d[i];
   for (int r = 1; r <= p; ++r) {
@@ -45,6 +48,15 @@ void bezierPoints(int p, const double* L, const Vec3* d, Vec3* prev, Vec3* cur, 
   for (int j = 0; j <= p; ++j) out[j] = prev[j * w + p];
 }
 
+void bezierPoints(int p, const double* L, const Vec3* d, Vec3* prev, Vec3* cur, double* inverse, Vec3* out) {
+  switch (p) {
+    case 1: return bezierPoints<1>(p, L, d, prev, cur, inverse, out);
+    case 2: return bezierPoints<2>(p, L, d, prev, cur, inverse, out);
+    case 3: return bezierPoints<3>(p, L, d, prev, cur, inverse, out);
+    default: return bezierPoints<0>(p, L, d, prev, cur, inverse, out);
+  }
+}
+
 }  // namespace
 
 void decompose(const DiskBSpline& curve, Pieces& out) {
@@ -60,16 +72,28 @@ void decompose(const DiskBSpline& curve, Pieces& out) {
   out.start.reserve(spans + 1);
   out.bezier.reserve(spans * std::size_t(w));
   out.power.reserve(spans * std::size_t(w));
-  out.scratchKnots.resize(std::size_t(2 * w + w + w * w));
-  out.scratchPoints.resize(std::size_t(w + 2 * w * w + w));
+  const int q = p - 1;
+  if (out.tablesDegree != p) {
+    // Power row j, Bézier column i: C(p, j) C(j, i) (-1)^(j-i); noGap's
+    // products C(q, i) C(q, k - i), q = p - 1, row k, column i. Once per
+    // degree on a reused object.
+    out.powerWeights.assign(std::size_t(w * w), 0.0);
+    for (int j = 0; j <= p; ++j)
+      for (int i = 0; i <= j; ++i)
+        out.powerWeights[std::size_t(j * w + i)] = binomial(p, j) * binomial(j, i) * ((j - i) % 2 ? -1 : 1);
+    out.gapWeights.assign(std::size_t((2 * q + 1) * (q + 1)), 0.0);
+    for (int kk = 0; kk <= 2 * q; ++kk)
+      for (int i = std::max(0, kk - q); i <= std::min(q, kk); ++i)
+        out.gapWeights[std::size_t(kk * (q + 1) + i)] = binomial(q, i) * binomial(q, kk - i);
+    out.scratchKnots.resize(std::size_t(2 * w + w));
+    out.scratchPoints.resize(std::size_t(w + 2 * w * w + w));
+    out.tablesDegree = p;
+  }
   double* L = out.scratchKnots.data();
-  double *inverse = L + 2 * w, *weights = inverse + w;
+  double* inverse = L + 2 * w;
+  const double* weights = out.powerWeights.data();
   Vec3* d = out.scratchPoints.data();
   Vec3 *levels = d + w, *b = levels + 2 * w * w;
-  // Power row j, Bézier column i: C(p, j) C(j, i) (-1)^(j-i).
-  for (int j = 0; j <= p; ++j)
-    for (int i = 0; i <= p; ++i)
-      weights[j * w + i] = i <= j ? binomial(p, j) * binomial(j, i) * ((j - i) % 2 ? -1 : 1) : 0.0;
   for (int k = firstSpan(curve); k < spanEnd(curve); ++k) {
     spanWindow(curve, k, L, d);
     if (!(L[p] < L[p + 1])) continue;
@@ -90,12 +114,6 @@ void decompose(const DiskBSpline& curve, Pieces& out) {
     }
   }
   out.start.push_back(endParameter(curve));
-  // noGap's products C(q, i) C(q, k - i), q = p - 1, row k, column i.
-  const int q = p - 1;
-  out.gapWeights.assign(std::size_t((2 * q + 1) * (q + 1)), 0.0);
-  for (int kk = 0; kk <= 2 * q; ++kk)
-    for (int i = std::max(0, kk - q); i <= std::min(q, kk); ++i)
-      out.gapWeights[std::size_t(kk * (q + 1) + i)] = binomial(q, i) * binomial(q, kk - i);
 }
 
 Pieces decompose(const DiskBSpline& curve) {

@@ -22,7 +22,9 @@ struct Pieces {
   std::vector<char> smooth;
   std::vector<Vec3> bezier;    // (degree + 1) Bézier control points (x, y, r) per piece
   std::vector<Vec3> power;     // (degree + 1) power-basis coefficients a_0..a_p per piece
-  std::vector<double> gapWeights;  // noGap's binomial products, (2p - 1) rows of p
+  std::vector<double> gapWeights;    // noGap's binomial products, (2p - 1) rows of p
+  std::vector<double> powerWeights;  // Bézier to power basis, (p + 1)²
+  int tablesDegree = -1;             // the degree the two tables are for
   int count() const { return int(start.size()) - 1; }
   // t clamped to [a, b] (open) or wrapped into [a, b) (closed).
   double inRange(double t) const;
@@ -41,12 +43,12 @@ struct Pieces {
   std::vector<Vec3> scratchPoints;
 };
 
-inline DiskPoint Pieces::at(int piece, double t) const {
-  const int p = degree;
-  const double t0 = start[std::size_t(piece)], inv = inverseLength[std::size_t(piece)];
-  const double s = (t - t0) * inv;
-  const Vec3* a = power.data() + std::size_t(piece) * std::size_t(p + 1);
-  // Horner with derivatives: v = f(s), d1 = f'(s), d2 = f''(s) / 2.
+// Horner with derivatives on the coefficients a_0..a_p at s: v = f(s),
+// d1 = f'(s), d2 = f''(s) / 2, then d/dt = inv · d/ds. P > 0 fixes the
+// degree at compile time (the loop unrolls); P = 0 reads it from `degree`.
+template <int P>
+DiskPoint horner(const Vec3* a, int degree, double s, double inv) {
+  const int p = P > 0 ? P : degree;
   Vec3 v = a[p], d1, d2;
   for (int j = p - 1; j >= 0; --j) {
     d2 = d2 * s + d1;
@@ -63,6 +65,18 @@ inline DiskPoint Pieces::at(int piece, double t) const {
   out.ddcentre = {d2.x, d2.y};
   out.ddradius = d2.z;
   return out;
+}
+
+inline DiskPoint Pieces::at(int piece, double t) const {
+  const double t0 = start[std::size_t(piece)], inv = inverseLength[std::size_t(piece)];
+  const double s = (t - t0) * inv;
+  const Vec3* a = power.data() + std::size_t(piece) * std::size_t(degree + 1);
+  switch (degree) {
+    case 1: return horner<1>(a, degree, s, inv);
+    case 2: return horner<2>(a, degree, s, inv);
+    case 3: return horner<3>(a, degree, s, inv);
+    default: return horner<0>(a, degree, s, inv);
+  }
 }
 
 // Bézier extraction by blossoming: control point j of span [u_k, u_{k+1}] is

@@ -24,14 +24,15 @@ constexpr int kMaxDepth = 16;       // halvings of a knot span's piece
 constexpr int kGrid = 8;            // validity grid per span that may have a gap
 constexpr int kValidityDepth = 14;  // halvings locating where validity changes
 
-// Both envelope sides at t with their t-derivatives: side 0 is the left,
-// side 1 the right. d/dt of c + (C/s)(-F c' ± q n), n = (E, -D),
-// q = sqrt(s - F²), s = |c'|²: the §5.2 formula differentiated with C' = F,
-// s' = 2 c'·c'', F' = r''.
+// Both envelope sides at t: side 0 is the left, side 1 the right, with
+// q = sqrt(s - F²) and k = C/s of the §5.2 formula x = c + k(-F c' ± q n),
+// n = (E, -D), s = |c'|². Their t-derivatives dx are added by addTangents
+// where a Hermite segment ends (the check points need positions only).
 struct Frame {
   double t = 0;
   DiskPoint disk;
-  bool valid = false;
+  bool valid = false, tangents = false;
+  double q = 0, k = 0;
   Vec2 x[2], dx[2];
 };
 
@@ -40,24 +41,37 @@ Frame frameAt(const Pieces& pieces, int piece, double t) {
   f.t = t;
   f.disk = pieces.at(piece, t);
   const DiskPoint& p = f.disk;
-  const double C = p.radius, F = p.dradius, dF = p.ddradius;
-  const Vec2 d = p.dcentre, dd = p.ddcentre;
+  const double C = p.radius, F = p.dradius;
+  const Vec2 d = p.dcentre;
   const double s = dot(d, d), disc = s - F * F;
   f.x[0] = f.x[1] = p.centre;
   if (!(s > 0) || !(disc > 0)) return f;
   f.valid = true;
-  const double q = std::sqrt(disc), inverseS = 1.0 / s, ds = 2 * dot(d, dd);
-  const double dq = (0.5 * ds - F * dF) / q;
-  const double k = C * inverseS, dk = (F - k * ds) * inverseS;
+  f.q = std::sqrt(disc);
+  f.k = C / s;
+  const Vec2 base = p.centre + (-f.k * F) * d, across = (f.k * f.q) * Vec2{d.y, -d.x};
+  f.x[0] = base + across;
+  f.x[1] = base - 1.0 * across;
+  return f;
+}
+
+// d/dt of c + k(-F c' ± q n): c' + k' v + k v' with v = -F c' ± q n,
+// k' = (F - k s')/s, q' = (s'/2 - F F')/q, s' = 2 c'·c'', F' = r''.
+void addTangents(Frame& f) {
+  if (f.tangents || !f.valid) return;
+  const DiskPoint& p = f.disk;
+  const double F = p.dradius, dF = p.ddradius, q = f.q, k = f.k;
+  const Vec2 d = p.dcentre, dd = p.ddcentre;
+  const double s = dot(d, d), ds = 2 * dot(d, dd);
+  const double dq = (0.5 * ds - F * dF) / q, dk = (F - k * ds) / s;
   const Vec2 n{d.y, -d.x}, dn{dd.y, -dd.x};
   const Vec2 base = (-F) * d, dbase = (-dF) * d + (-F) * dd;
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? 1.0 : -1.0;
     const Vec2 v = base + (sign * q) * n, dv = dbase + sign * (dq * n + q * dn);
-    f.x[side] = p.centre + k * v;
     f.dx[side] = d + dk * v + k * dv;
   }
-  return f;
+  f.tangents = true;
 }
 
 // Bernstein weights of the cubic at the check fractions k/8.
@@ -80,9 +94,11 @@ CubicBezier straightSegment(Vec2 a, Vec2 b) { return {a, a + (1.0 / 3) * (b - a)
 // half inheriting five of the frames (its even fractions) and evaluating
 // four. At the depth limit, or where the midpoint has no envelope point, a
 // straight segment.
-void fitSides(const Pieces& pieces, int piece, const Frame* f, unsigned mask, double tolerance, int depth,
+void fitSides(const Pieces& pieces, int piece, Frame* f, unsigned mask, double tolerance, int depth,
               std::vector<CubicBezier>* out) {
   const double h = f[8].t - f[0].t;
+  addTangents(f[0]);
+  addTangents(f[8]);
   unsigned remaining = 0;
   for (int side = 0; side < 2; ++side) {
     if (!(mask & (1u << side))) continue;

@@ -1,0 +1,66 @@
+// Internal: the hashed noise every media texture and the procedural paper
+// draw from (SPEC §5.6). Values come from an integer hash of (seed, lattice
+// point), never from a running generator, so a texel's value does not depend
+// on which thread computes it or in what order: the bytes are the same for a
+// fixed seed at any thread count.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace photic::style_detail {
+
+// SplitMix64's finaliser: a bijection of 64-bit words with good avalanche.
+inline std::uint64_t mix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+inline std::uint64_t hashOf(std::uint64_t seed, std::int64_t i) { return mix64(seed ^ mix64(std::uint64_t(i))); }
+inline std::uint64_t hashOf(std::uint64_t seed, std::int64_t i, std::int64_t j) {
+  return mix64(hashOf(seed, i) ^ (std::uint64_t(j) * 0xd6e8feb86659fd93ull));
+}
+
+// The top 53 bits as a double in [0, 1).
+inline double unit(std::uint64_t h) { return double(h >> 11) * (1.0 / 9007199254740992.0); }
+
+inline double hash01(std::uint64_t seed, std::int64_t i) { return unit(hashOf(seed, i)); }
+inline double hash01(std::uint64_t seed, std::int64_t i, std::int64_t j) { return unit(hashOf(seed, i, j)); }
+
+// Quintic fade 6f⁵ − 15f⁴ + 10f³: C² joins between lattice cells.
+inline double fade(double f) { return f * f * f * (f * (f * 6 - 15) + 10); }
+
+inline double lerp(double a, double b, double f) { return a + (b - a) * f; }
+
+// Value noise in [0, 1) along a line: hashed lattice values at the integers,
+// faded in between.
+inline double valueNoise(std::uint64_t seed, double x) {
+  const double fx = std::floor(x);
+  const auto i = std::int64_t(fx);
+  return lerp(hash01(seed, i), hash01(seed, i + 1), fade(x - fx));
+}
+
+// Value noise in [0, 1) over the plane. A period > 0 wraps the lattice
+// every that many cells in its direction (a tileable texture; different
+// periods in x and y stretch the features and still tile); 0 does not wrap.
+inline double valueNoise(std::uint64_t seed, double x, double y, std::int64_t periodX, std::int64_t periodY) {
+  const double fx = std::floor(x), fy = std::floor(y);
+  const auto wrap = [](std::int64_t k, std::int64_t period) { return period > 0 ? ((k % period) + period) % period : k; };
+  const std::int64_t i0 = wrap(std::int64_t(fx), periodX), i1 = wrap(std::int64_t(fx) + 1, periodX);
+  const std::int64_t j0 = wrap(std::int64_t(fy), periodY), j1 = wrap(std::int64_t(fy) + 1, periodY);
+  const double u = fade(x - fx), v = fade(y - fy);
+  return lerp(lerp(hash01(seed, i0, j0), hash01(seed, i1, j0), u), lerp(hash01(seed, i0, j1), hash01(seed, i1, j1), u),
+              v);
+}
+inline double valueNoise(std::uint64_t seed, double x, double y, std::int64_t period = 0) {
+  return valueNoise(seed, x, y, period, period);
+}
+
+inline double smoothstep(double e0, double e1, double x) {
+  const double f = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
+  return f * f * (3 - 2 * f);
+}
+
+}  // namespace photic::style_detail

@@ -1,5 +1,5 @@
 // photic-render: the command-line shell of the pipeline. Reads a mesh or a
-// scene file, applies the flags on top, renders and writes SVG/PNG outputs.
+// scene file, applies the flags on top, renders and writes SVG/PNG/PDF outputs.
 // Exit codes: 0 success, 1 bad input (files), 2 bad usage (flags).
 // CLI11 lives only in this translation unit (its header is slow to compile).
 #include <CLI/CLI.hpp>
@@ -38,7 +38,8 @@ constexpr const char* kProgram = "photic-render";
 const char* kFooter = R"(
 INPUT is a mesh (.obj .off .ply .stl .om) or a scene file (.json); the flags
 override the scene's values. The format of each -o comes from its extension
-(.svg or .png); -o may be given several times.
+(.svg, .png or .pdf); -o may be given several times. A PDF page is the image
+size at --dpi pixels per inch (default 96, the SVG's CSS pixel).
 
 --light SPEC adds an auxiliary light (the flag may repeat; any --light replaces
 the scene's auxiliary lights). SPEC is a type followed by key=value pairs,
@@ -69,7 +70,7 @@ struct Flags {
   std::string input;
   std::vector<std::string> outputs;
   std::string size, view, eye, target, up, fov, ortho, lines, pelThreshold, smooth, background, stats, saveScene;
-  std::string shading, isophoteLevels, smoothCurvatures, contoursOnCreases;
+  std::string shading, isophoteLevels, smoothCurvatures, contoursOnCreases, dpi;
   std::vector<std::string> lights, trims, thresholds, optimizeLights;
   bool hidden = false, rejectNonManifold = false, noWeld = false, compare = false;
   int threads = 0;
@@ -236,11 +237,13 @@ void checkOutputFolder(const std::string& path) {
 void warn(const std::string& message) { std::cerr << kProgram << ": warning: " << oneLine(message) << "\n"; }
 
 int run(int argc, char** argv) {
-  CLI::App app{"Draws Photic Extremum Lines and contours of a 3D mesh as SVG and PNG."};
+  CLI::App app{"Draws Photic Extremum Lines and contours of a 3D mesh as SVG, PNG and PDF."};
   app.footer(lineTypeHelp() + kFooter);
   Flags f;
   app.add_option("INPUT", f.input, "mesh (.obj .off .ply .stl .om) or scene (.json)")->required();
-  app.add_option("-o,--output", f.outputs, "output file, .svg or .png (repeatable)")->required();
+  app.add_option("-o,--output", f.outputs, "output file, .svg, .png or .pdf (repeatable)")->required();
+  app.add_option("--dpi", f.dpi, "pixels per inch of .pdf outputs: the page is the image size at this resolution "
+                                 "(default 96)");
   app.add_option("--size", f.size, "image size WIDTHxHEIGHT in pixels (default 1024x1024)");
   auto* view = app.add_option("--view", f.view, "orbit camera AZIMUTH,ELEVATION[,DISTANCE] in degrees; "
                                                  "DISTANCE in bounding radii, 0 = frame the model");
@@ -297,17 +300,21 @@ int run(int argc, char** argv) {
     throw UsageError(e.what());
   }
 
-  enum class Format { Svg, Png };
+  enum class Format { Svg, Png, Pdf };
   std::vector<Format> formats;
   for (const auto& out : f.outputs) {
     const std::string ext = lower(fs::path(out).extension().string());
     if (ext == ".svg") formats.push_back(Format::Svg);
     else if (ext == ".png") formats.push_back(Format::Png);
-    else throw UsageError("-o " + out + ": unknown output format '" + ext + "' (expected .svg or .png)");
+    else if (ext == ".pdf") formats.push_back(Format::Pdf);
+    else throw UsageError("-o " + out + ": unknown output format '" + ext + "' (expected .svg, .png or .pdf)");
     if (f.compare && formats.back() != Format::Png)
       throw UsageError("-o " + out + ": a comparison sheet (--compare) is written as .png only");
   }
   if (f.compare && !f.stats.empty()) throw UsageError("--stats: not available with --compare");
+  const double dpi = app.count("--dpi") ? pdfDpi(f.dpi) : kDefaultPdfDpi;
+  if (app.count("--dpi") && std::find(formats.begin(), formats.end(), Format::Pdf) == formats.end())
+    warn("--dpi sets the page size of .pdf outputs only; no -o names a .pdf");
 
   // Flags are checked against a scratch scene first, so a bad flag is a usage
   // error (2) whatever state the input file is in.
@@ -408,9 +415,10 @@ int run(int argc, char** argv) {
   for (std::size_t i = 0; i < f.outputs.size(); ++i) {
     const auto start = std::chrono::steady_clock::now();
     if (formats[i] == Format::Svg) writeSvg(result.drawing, f.outputs[i]);
+    else if (formats[i] == Format::Pdf) writePdf(result.drawing, f.outputs[i], dpi, scene.output.background);
     else writePng(result.drawing, f.outputs[i], scene.output.background);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    result.addTiming(formats[i] == Format::Svg ? "svg" : "png", ms);
+    result.addTiming(formats[i] == Format::Svg ? "svg" : formats[i] == Format::Pdf ? "pdf" : "png", ms);
     std::cout << "wrote " << f.outputs[i] << "\n";
   }
   if (!f.saveScene.empty()) {

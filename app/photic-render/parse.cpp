@@ -41,6 +41,12 @@ Vec3 vec3(const std::string& text, const std::string& flag) {
   return {v[0], v[1], v[2]};
 }
 
+double pdfDpi(const std::string& text) {
+  const double dpi = number(text, "--dpi");
+  if (!(dpi > 0)) throw UsageError("--dpi: '" + text + "' must be > 0 (pixels per inch)");
+  return dpi;
+}
+
 std::pair<int, int> imageSize(const std::string& text) {
   const auto x = lower(text).find('x');
   auto whole = [&](const std::string& s) {

@@ -18,6 +18,8 @@ double number(const std::string& text, const std::string& flag);
 std::vector<double> numbers(const std::string& text, const std::string& flag, std::size_t minCount,
                             std::size_t maxCount, const char* form);
 Vec3 vec3(const std::string& text, const std::string& flag);
+// --dpi: a finite number > 0 (pixels per inch of a PDF page).
+double pdfDpi(const std::string& text);
 // WIDTHxHEIGHT, 1..32768 each.
 std::pair<int, int> imageSize(const std::string& text);
 // 'spot pos=0.5,1,2 region=0.1,0.2,0,0.3 intensity=1.2 atten=1,0,0 cutoff=40'

@@ -44,18 +44,53 @@ DashPattern dashPattern(const LineStyle& style) {
   return {4 * base, 4 * base};
 }
 
+namespace {
+// `what` names the image in the message ("underlay", "paper", "layer 'x': media").
+void validateImage(const RasterImage& image, const std::string& what) {
+  if (image.width < 1 || image.height < 1)
+    throw ParameterError(what + " size " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                         ": width and height must be at least 1");
+  if (image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
+    throw ParameterError(what + " of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                         " pixels holds " + std::to_string(image.rgba.size()) + " bytes instead of 4 per pixel");
+}
+
+// A colour field that may be empty (the layer's); the message names `what`.
+void validateOwnColor(const std::string& color, const std::string& what) {
+  if (color.empty()) return;
+  try {
+    parseColor(color);
+  } catch (const ParameterError& e) {
+    throw ParameterError(what + ": " + e.what());
+  }
+}
+
+void validateShape(const FilledShape& shape, const std::string& what) {
+  if (!(shape.opacity >= 0 && shape.opacity <= 1)) throw ParameterError(what + " opacity must be in [0, 1]");
+  validateOwnColor(shape.color, what);
+  for (std::size_t j = 0; j < shape.contours.size(); ++j)
+    for (const CubicBezier& b : shape.contours[j])
+      if (!finite(b.p0) || !finite(b.p1) || !finite(b.p2) || !finite(b.p3))
+        throw ParameterError(what + " contour " + std::to_string(j) + " has a non-finite control point");
+}
+}  // namespace
+
 void validateDrawing(const Drawing& drawing) {
   if (drawing.width < 1 || drawing.height < 1)
     throw ParameterError("drawing size " + std::to_string(drawing.width) + "x" +
                          std::to_string(drawing.height) + ": width and height must be at least 1");
-  if (drawing.underlay) {
-    const RasterImage& u = *drawing.underlay;
-    if (u.width < 1 || u.height < 1)
-      throw ParameterError("underlay size " + std::to_string(u.width) + "x" + std::to_string(u.height) +
-                           ": width and height must be at least 1");
-    if (u.rgba.size() != static_cast<std::size_t>(u.width) * u.height * 4)
-      throw ParameterError("underlay of " + std::to_string(u.width) + "x" + std::to_string(u.height) +
-                           " pixels holds " + std::to_string(u.rgba.size()) + " bytes instead of 4 per pixel");
+  if (drawing.underlay) validateImage(*drawing.underlay, "underlay");
+  if (drawing.paper) {
+    const RasterImage& paper = *drawing.paper;
+    validateImage(paper, "paper");
+    // Drawn instead of the background, so nothing may show through it.
+    for (std::size_t i = 3; i < paper.rgba.size(); i += 4)
+      if (paper.rgba[i] != 255) {
+        const std::size_t pixel = i / 4;
+        throw ParameterError("paper pixel (" + std::to_string(pixel % paper.width) + ", " +
+                             std::to_string(pixel / paper.width) + ") has alpha " + std::to_string(paper.rgba[i]) +
+                             ": the paper must be opaque (alpha 255)");
+      }
   }
   for (const DrawingLayer& layer : drawing.layers) {
     const std::string where = "layer '" + layer.name + "': ";
@@ -69,17 +104,16 @@ void validateDrawing(const Drawing& drawing) {
     if (!(layer.style.opacity >= 0 && layer.style.opacity <= 1))
       throw ParameterError(where + "opacity must be in [0, 1]");
     for (std::size_t i = 0; i < layer.polylines.size(); ++i) {
+      const std::string polyline = where + "polyline " + std::to_string(i);
       if (!(layer.polylines[i].opacity >= 0 && layer.polylines[i].opacity <= 1))
-        throw ParameterError(where + "polyline " + std::to_string(i) + " opacity must be in [0, 1]");
-      if (!layer.polylines[i].color.empty()) try {
-          parseColor(layer.polylines[i].color);
-        } catch (const ParameterError& e) {
-          throw ParameterError(where + "polyline " + std::to_string(i) + ": " + e.what());
-        }
+        throw ParameterError(polyline + " opacity must be in [0, 1]");
+      validateOwnColor(layer.polylines[i].color, polyline);
       for (const Vec2& p : layer.polylines[i].points)
-        if (!finite(p))
-          throw ParameterError(where + "polyline " + std::to_string(i) + " has a non-finite point");
+        if (!finite(p)) throw ParameterError(polyline + " has a non-finite point");
     }
+    for (std::size_t i = 0; i < layer.shapes.size(); ++i)
+      validateShape(layer.shapes[i], where + "shape " + std::to_string(i));
+    if (layer.media) validateImage(*layer.media, where + "media");
   }
 }
 

@@ -16,120 +16,15 @@
 #include "photic/core/atomic_file.h"
 #include "photic/core/error.h"
 #include "photic/output/writers.h"
+#include "cairo_paint.h"
 
 namespace photic {
 
 namespace {
-constexpr int kMaxRasterSide = 16384;
-// Cairo stores coordinates as 24.8 fixed point (about ±8.4 million pixels) and
-// silently wraps beyond that; projected lines close to the near plane can get
-// there, so they are cut to this square first (far outside any image).
-constexpr double kCairoSafeBound = 1 << 21;
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-
-bool insideBound(Vec2 p) { return std::abs(p.x) <= kCairoSafeBound && std::abs(p.y) <= kCairoSafeBound; }
-
-// Liang–Barsky: the parameter range [t0, t1] of a + t (b - a) inside the safe
-// square; false when the segment misses it.
-bool clipSegment(Vec2 a, Vec2 b, double& t0, double& t1) {
-  t0 = 0;
-  t1 = 1;
-  const Vec2 d = b - a;
-  const double p[4] = {-d.x, d.x, -d.y, d.y};
-  const double q[4] = {a.x + kCairoSafeBound, kCairoSafeBound - a.x, a.y + kCairoSafeBound,
-                       kCairoSafeBound - a.y};
-  for (int i = 0; i < 4; ++i) {
-    if (p[i] == 0) {
-      if (q[i] < 0) return false;
-      continue;
-    }
-    const double t = q[i] / p[i];
-    if (p[i] < 0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
-  }
-  return t0 <= t1;
-}
-
-// One stroked path: its points and its arc length from the polyline's start,
-// which becomes the dash offset so cut pieces keep the dash phase of the SVG.
-struct Piece {
-  std::vector<Vec2> points;
-  double startLength = 0;
-};
-
-std::vector<Piece> clipToSafeBound(const Polyline2D& line) {
-  std::vector<Piece> pieces;
-  Piece current;
-  const auto flush = [&] {
-    if (current.points.size() >= 2) pieces.push_back(std::move(current));
-    current = Piece{};
-  };
-  const std::size_t n = line.points.size();
-  const std::size_t segments = line.closed ? n : n - 1;
-  double length = 0;
-  for (std::size_t k = 0; k < segments; ++k) {
-    const Vec2 a = line.points[k], b = line.points[(k + 1) % n];
-    const double segLength = norm(b - a);
-    double t0, t1;
-    if (!clipSegment(a, b, t0, t1)) {
-      flush();
-    } else {
-      if (current.points.empty() || t0 > 0) {
-        flush();
-        current.points.push_back(a + (b - a) * t0);
-        current.startLength = length + t0 * segLength;
-      }
-      current.points.push_back(a + (b - a) * t1);
-      if (t1 < 1) flush();
-    }
-    length += segLength;
-  }
-  flush();
-  return pieces;
-}
-
-void strokePath(cairo_t* cr, const std::vector<Vec2>& points, bool close) {
-  cairo_new_path(cr);
-  cairo_move_to(cr, points[0].x, points[0].y);
-  for (std::size_t i = 1; i < points.size(); ++i) cairo_line_to(cr, points[i].x, points[i].y);
-  if (close) cairo_close_path(cr);
-  cairo_stroke(cr);
-}
-
-void drawLayer(cairo_t* cr, const DrawingLayer& layer) {
-  const LineStyle& style = layer.style;
-  if (style.width <= 0 || style.opacity <= 0) return;
-  const Rgb layerColor = parseColor(style.color);
-  cairo_set_source_rgba(cr, layerColor.r, layerColor.g, layerColor.b, style.opacity);
-  cairo_set_line_width(cr, style.width);
-  const DashPattern pattern = dashPattern(style);
-  const double dashes[2] = {pattern.on, pattern.off};
-  // Each polyline is stroked on its own, as SVG strokes each element: where
-  // two lines of a translucent layer cross, the overlap is darker in both.
-  for (const Polyline2D& line : layer.polylines) {
-    if (line.points.size() < 2) continue;
-    const Rgb c = line.color.empty() ? layerColor : parseColor(line.color);
-    if (line.opacity != 1.0) cairo_set_source_rgba(cr, c.r, c.g, c.b, style.opacity * line.opacity);
-    else cairo_set_source_rgba(cr, c.r, c.g, c.b, style.opacity);
-    const bool safe = std::all_of(line.points.begin(), line.points.end(), insideBound);
-    if (safe) {
-      if (style.dashed) cairo_set_dash(cr, dashes, 2, 0);
-      strokePath(cr, line.points, line.closed);
-      continue;
-    }
-    for (const Piece& piece : clipToSafeBound(line)) {
-      if (style.dashed) cairo_set_dash(cr, dashes, 2, piece.startLength);
-      strokePath(cr, piece.points, false);
-    }
-  }
-  cairo_set_dash(cr, nullptr, 0, 0);
-}
+using detail::CairoContext;
+using detail::CairoSurface;
+using detail::checkImage;
+using detail::kMaxRasterSide;
 
 std::uint8_t unpremultiply(std::uint32_t value, std::uint32_t alpha) {
   if (alpha == 0) return 0;
@@ -161,55 +56,6 @@ std::string pngStructureProblem(const std::string& path) {
   }
 }
 
-void checkImage(const RasterImage& image);
-
-// Paints the straight-alpha underlay over what is there, stretched over the
-// whole drawing. At equal sizes the nearest filter maps every pixel onto
-// itself, so shading and lines register exactly and nothing is resampled.
-void paintUnderlay(cairo_t* cr, const RasterImage& underlay, int width, int height) {
-  checkImage(underlay);
-  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
-      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, underlay.width, underlay.height));
-  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS)
-    throw ParameterError(std::string("underlay could not be prepared: ") +
-                         cairo_status_to_string(cairo_surface_status(surface.get())));
-  cairo_surface_flush(surface.get());
-  unsigned char* data = cairo_image_surface_get_data(surface.get());
-  const int stride = cairo_image_surface_get_stride(surface.get());
-  const std::uint8_t* in = underlay.rgba.data();
-  const auto premultiply = [](std::uint32_t v, std::uint32_t a) { return (v * a + 127) / 255; };
-  for (int y = 0; y < underlay.height; ++y) {
-    unsigned char* row = data + static_cast<std::ptrdiff_t>(y) * stride;
-    for (int x = 0; x < underlay.width; ++x, in += 4) {
-      const std::uint32_t a = in[3];
-      const std::uint32_t px = (a << 24) | (premultiply(in[0], a) << 16) | (premultiply(in[1], a) << 8) |
-                               premultiply(in[2], a);
-      std::memcpy(row + 4 * x, &px, 4);
-    }
-  }
-  cairo_surface_mark_dirty(surface.get());
-
-  cairo_save(cr);
-  const bool sameSize = underlay.width == width && underlay.height == height;
-  cairo_scale(cr, static_cast<double>(width) / underlay.width, static_cast<double>(height) / underlay.height);
-  cairo_set_source_surface(cr, surface.get(), 0, 0);
-  cairo_pattern_t* pattern = cairo_get_source(cr);
-  cairo_pattern_set_filter(pattern, sameSize ? CAIRO_FILTER_NEAREST : CAIRO_FILTER_GOOD);
-  // Without padding a stretched image fades toward transparent at its border.
-  cairo_pattern_set_extend(pattern, CAIRO_EXTEND_PAD);
-  cairo_rectangle(cr, 0, 0, underlay.width, underlay.height);
-  cairo_fill(cr);
-  cairo_restore(cr);
-}
-
-void checkImage(const RasterImage& image) {
-  if (image.width < 1 || image.height < 1 || image.width > kMaxRasterSide || image.height > kMaxRasterSide)
-    throw ParameterError("image size " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                         ": width and height must be in 1.." + std::to_string(kMaxRasterSide));
-  if (image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
-    throw ParameterError("image of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                         " pixels holds " + std::to_string(image.rgba.size()) + " bytes instead of 4 per pixel");
-}
 }  // namespace
 
 RasterImage rasterize(const Drawing& drawing, Background background) {
@@ -217,26 +63,15 @@ RasterImage rasterize(const Drawing& drawing, Background background) {
   if (drawing.width > kMaxRasterSide || drawing.height > kMaxRasterSide)
     throw ParameterError("drawing size " + std::to_string(drawing.width) + "x" + std::to_string(drawing.height) +
                          ": width and height must be in 1.." + std::to_string(kMaxRasterSide));
-  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
-      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, drawing.width, drawing.height));
+  CairoSurface surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, drawing.width, drawing.height));
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS)
     throw ParameterError("drawing size " + std::to_string(drawing.width) + "x" + std::to_string(drawing.height) +
                          ": cannot create the image (" +
                          cairo_status_to_string(cairo_surface_status(surface.get())) + ")");
-  std::unique_ptr<cairo_t, ContextDeleter> context(cairo_create(surface.get()));
-  cairo_t* cr = context.get();
-
-  cairo_set_operator(cr, background == Background::White ? CAIRO_OPERATOR_SOURCE : CAIRO_OPERATOR_CLEAR);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
-  if (drawing.underlay) paintUnderlay(cr, *drawing.underlay, drawing.width, drawing.height);
-  cairo_set_antialias(cr, CAIRO_ANTIALIAS_GRAY);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (const DrawingLayer& layer : drawing.layers) drawLayer(cr, layer);
-  if (cairo_status(cr) != CAIRO_STATUS_SUCCESS)
-    throw ParameterError(std::string("drawing could not be rendered: ") + cairo_status_to_string(cairo_status(cr)));
+  {
+    CairoContext context(cairo_create(surface.get()));
+    detail::paintDrawing(context.get(), drawing, background);
+  }
   cairo_surface_flush(surface.get());
 
   // Cairo's ARGB32 is premultiplied, one native-endian 32-bit word per pixel;

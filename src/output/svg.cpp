@@ -8,6 +8,7 @@
 
 #include "photic/core/atomic_file.h"
 #include "photic/output/writers.h"
+#include "shape_path.h"
 
 namespace photic {
 
@@ -98,20 +99,62 @@ void appendBase64(std::string& out, const std::vector<std::uint8_t>& bytes) {
   out += '=';
 }
 
-// The underlay as the bottom layer, stretched over the viewBox like the PNG
+// An image as a layer of its own, stretched over the viewBox like the PNG
 // writer stretches it. It is locked (sodipodi:insensitive) so that selecting
 // lines in Inkscape does not grab the picture below them.
-void appendShadingLayer(std::string& out, const RasterImage& underlay, const std::string& w,
-                        const std::string& h, std::set<std::string>& usedIds) {
-  out += "  <g inkscape:groupmode=\"layer\" inkscape:label=\"shading\" id=\"" + layerId("shading", usedIds) +
-         "\" sodipodi:insensitive=\"true\">\n";
-  out += "    <image x=\"0\" y=\"0\" width=\"" + w + "\" height=\"" + h +
-         "\" preserveAspectRatio=\"none\" xlink:href=\"data:image/png;base64,";
-  appendBase64(out, encodePng(underlay));
-  out += "\"/>\n  </g>\n";
+void appendImageLayer(std::string& out, const std::string& indent, const std::string& label,
+                      const RasterImage& image, double opacity, const std::string& w, const std::string& h,
+                      std::set<std::string>& usedIds) {
+  out += indent + "<g inkscape:groupmode=\"layer\" inkscape:label=\"" + escapeXml(label) + "\" id=\"" +
+         layerId(label, usedIds) + "\" sodipodi:insensitive=\"true\">\n";
+  out += indent + "  <image x=\"0\" y=\"0\" width=\"" + w + "\" height=\"" + h + "\" ";
+  if (opacity != 1.0) out += "opacity=\"" + number(opacity) + "\" ";
+  out += "preserveAspectRatio=\"none\" xlink:href=\"data:image/png;base64,";
+  appendBase64(out, encodePng(image));
+  out += "\"/>\n" + indent + "</g>\n";
 }
 
-void appendLayer(std::string& out, const DrawingLayer& layer, std::set<std::string>& usedIds) {
+// traceContours' sink: path data "M x,y C x,y x,y x,y … Z", subpaths
+// separated by a space.
+struct SvgPathSink {
+  std::string& out;
+  void point(Vec2 p) const {
+    appendNumber(out, p.x);
+    out += ',';
+    appendNumber(out, p.y);
+  }
+  void moveTo(Vec2 p) const {
+    if (out.back() != '"') out += ' ';
+    out += "M ";
+    point(p);
+  }
+  void lineTo(Vec2, Vec2 to) const {
+    out += " L ";
+    point(to);
+  }
+  void curveTo(const CubicBezier& b) const {
+    out += " C ";
+    point(b.p1);
+    out += ' ';
+    point(b.p2);
+    out += ' ';
+    point(b.p3);
+  }
+  void close(Vec2, Vec2) const { out += " Z"; }
+};
+
+void appendShape(std::string& out, const FilledShape& shape, const LineStyle& style) {
+  // A shape with nothing to draw gets no element, as single-point polylines.
+  if (!detail::hasPath(shape)) return;
+  out += "    <path fill=\"" + hexColor(shape.color.empty() ? style.color : shape.color) + "\" fill-opacity=\"" +
+         number(style.opacity * shape.opacity) + "\" fill-rule=\"nonzero\" stroke=\"none\" d=\"";
+  const SvgPathSink sink{out};
+  detail::traceContours(shape.contours, sink);
+  out += "\"/>\n";
+}
+
+void appendLayer(std::string& out, const DrawingLayer& layer, const std::string& w, const std::string& h,
+                 std::set<std::string>& usedIds) {
   const LineStyle& style = layer.style;
   out += "  <g inkscape:groupmode=\"layer\" inkscape:label=\"" + escapeXml(layer.name) + "\" id=\"" +
          layerId(layer.name, usedIds) + "\" fill=\"none\" stroke=\"" + hexColor(style.color) +
@@ -140,7 +183,17 @@ void appendLayer(std::string& out, const DrawingLayer& layer, std::set<std::stri
     }
     out += "\"/>\n";
   }
+  for (const FilledShape& shape : layer.shapes) appendShape(out, shape, style);
+  if (layer.media && layer.mediaInSvg)
+    appendImageLayer(out, "    ", layer.name + " media", *layer.media, style.opacity, w, h, usedIds);
   out += "  </g>\n";
+}
+
+bool hasImages(const Drawing& drawing) {
+  if (drawing.underlay || drawing.paper) return true;
+  for (const DrawingLayer& layer : drawing.layers)
+    if (layer.media && layer.mediaInSvg) return true;
+  return false;
 }
 }  // namespace
 
@@ -151,14 +204,15 @@ std::string svgDocument(const Drawing& drawing) {
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n";
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" "
          "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" ";
-  // Declared only when used, so drawings without an underlay keep their bytes.
-  if (drawing.underlay)
+  // Declared only when used, so drawings without images keep their bytes.
+  if (hasImages(drawing))
     out += "xmlns:sodipodi=\"http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd\" "
            "xmlns:xlink=\"http://www.w3.org/1999/xlink\" ";
   out += "version=\"1.1\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h + "\">\n";
   std::set<std::string> usedIds;
-  if (drawing.underlay) appendShadingLayer(out, *drawing.underlay, w, h, usedIds);
-  for (const DrawingLayer& layer : drawing.layers) appendLayer(out, layer, usedIds);
+  if (drawing.paper) appendImageLayer(out, "  ", "paper", *drawing.paper, 1.0, w, h, usedIds);
+  if (drawing.underlay) appendImageLayer(out, "  ", "shading", *drawing.underlay, 1.0, w, h, usedIds);
+  for (const DrawingLayer& layer : drawing.layers) appendLayer(out, layer, w, h, usedIds);
   out += "</svg>\n";
   return out;
 }

@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include "output_support.h"
 #include "photic/core/error.h"
 #include "photic/output/writers.h"
 #include "support/temp_dir.h"
@@ -26,13 +27,8 @@ struct TempDir : photic::testing::TempDir {
   TempDir() : photic::testing::TempDir("photic-png-test") {}
 };
 
-struct Pixel {
-  int r, g, b, a;
-};
-Pixel at(const RasterImage& img, int x, int y) {
-  const std::uint8_t* p = img.rgba.data() + (static_cast<std::size_t>(y) * img.width + x) * 4;
-  return {p[0], p[1], p[2], p[3]};
-}
+using photic::testing::Pixel;
+const auto at = photic::testing::pixelAt;
 
 Drawing oneLine(int size, std::vector<Vec2> points, LineStyle style = {}, bool closed = false) {
   Drawing d;

@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include "output_support.h"
 #include "photic/core/atomic_file.h"
 #include "photic/core/error.h"
 #include "photic/output/writers.h"
@@ -34,11 +35,7 @@ std::string readFile(const fs::path& p) {
   return s.str();
 }
 
-std::size_t countOf(const std::string& text, const std::string& needle) {
-  std::size_t n = 0;
-  for (std::size_t pos = text.find(needle); pos != std::string::npos; pos = text.find(needle, pos + 1)) ++n;
-  return n;
-}
+using photic::testing::countOf;
 
 Drawing sampleDrawing() {
   Drawing d;

@@ -10,12 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "output_support.h"
 #include "photic/core/error.h"
 #include "photic/output/writers.h"
 #include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
 using namespace photic;
+using photic::testing::embeddedPngs;
 
 namespace {
 
@@ -49,28 +51,6 @@ Drawing withUnderlay(RasterImage underlay) {
   layer.polylines.push_back({{{4, 20}, {60, 20}}, false});
   d.layers.push_back(layer);
   return d;
-}
-
-std::vector<std::uint8_t> decodeBase64(const std::string& text) {
-  std::vector<std::uint8_t> out;
-  std::uint32_t buffer = 0;
-  int bits = 0;
-  for (const char c : text) {
-    int v;
-    if (c >= 'A' && c <= 'Z') v = c - 'A';
-    else if (c >= 'a' && c <= 'z') v = c - 'a' + 26;
-    else if (c >= '0' && c <= '9') v = c - '0' + 52;
-    else if (c == '+') v = 62;
-    else if (c == '/') v = 63;
-    else break;  // '=' padding ends the data
-    buffer = (buffer << 6) | static_cast<std::uint32_t>(v);
-    bits += 6;
-    if (bits >= 8) {
-      bits -= 8;
-      out.push_back(static_cast<std::uint8_t>((buffer >> bits) & 0xff));
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -115,11 +95,9 @@ TEST(Underlay, SvgEmbedsItLosslesslyInABottomShadingLayer) {
   ASSERT_NE(shading, std::string::npos);
   EXPECT_LT(shading, svg.find("inkscape:label=\"pel\""));
   EXPECT_NE(svg.find("<image x=\"0\" y=\"0\" width=\"64\" height=\"40\""), std::string::npos);
-  const std::string prefix = "xlink:href=\"data:image/png;base64,";
-  const std::size_t start = svg.find(prefix);
-  ASSERT_NE(start, std::string::npos);
-  const std::size_t from = start + prefix.size();
-  const std::vector<std::uint8_t> png = decodeBase64(svg.substr(from, svg.find('"', from) - from));
+  const auto pngs = embeddedPngs(svg);
+  ASSERT_EQ(pngs.size(), 1u);
+  const std::vector<std::uint8_t>& png = pngs[0];
   EXPECT_EQ(png, encodePng(*d.underlay));
 
   TempDir dir;

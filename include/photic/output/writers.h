@@ -10,9 +10,14 @@ namespace photic {
 
 // SVG 1.1: one <g> per layer (inkscape:groupmode="layer", inkscape:label),
 // stroke colour/width/opacity on the group, <polyline>/<polygon> elements,
-// viewBox "0 0 width height". Coordinates are printed with a fixed number of
-// decimals so the same drawing always gives the same bytes. An underlay
-// becomes a bottom layer "shading" holding one <image> (base64 PNG data URI).
+// then one <path d="M x,y C x,y x,y x,y … Z"> per filled shape (each contour
+// a subpath; fill, fill-opacity = layer × shape, fill-rule="nonzero",
+// stroke="none"); viewBox "0 0 width height". Coordinates are printed with
+// three decimals so the same drawing always gives the same bytes. Images are
+// <image> elements holding a base64 PNG data URI, each in its own locked
+// layer: the paper as the bottom layer "paper", the underlay above it as
+// "shading", a layer's media (only when mediaInSvg) as the sub-layer
+// "<name> media" above the layer's shapes.
 std::string svgDocument(const Drawing& drawing);
 void writeSvg(const Drawing& drawing, const std::string& path);
 
@@ -25,6 +30,23 @@ std::vector<std::uint8_t> encodePng(const RasterImage& image);
 // PNG through OpenImageIO.
 void writePng(const RasterImage& image, const std::string& path);
 void writePng(const Drawing& drawing, const std::string& path, Background background);
+
+// PDF through cairo at print size: the page is width × height pixels at
+// `dpi` pixels per inch, i.e. width · 72 / dpi by height · 72 / dpi points
+// (--dpi 300 puts a 2048 px drawing on a 6.83 in page). The same painter as
+// rasterize, so the same order, widths, round caps and joins, dashes, fills
+// (nonzero) and media; everything is vector except the images (paper,
+// underlay, media). Background::White paints a white page; Transparent
+// leaves the page empty (viewers show it white). No creation date is
+// written, so the same drawing always gives the same bytes (with one cairo
+// version). Throws ParameterError for a bad drawing, or a dpi that is not a
+// finite number > 0 or gives a page side that is not finite and > 0.
+std::string pdfDocument(const Drawing& drawing, double dpi, Background background);
+void writePdf(const Drawing& drawing, const std::string& path, double dpi, Background background);
+// The resolution photic-render's PDFs get without --dpi: CSS pixels (96 per
+// inch), the unit of the SVG's width and height, so both vector files of a
+// drawing open at the same physical size.
+constexpr double kDefaultPdfDpi = 96;
 
 // Reads a PNG back (used by tests and the comparison tool); throws InputError.
 RasterImage readPng(const std::string& path);

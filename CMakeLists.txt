@@ -42,6 +42,10 @@ find_package(embree 3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(spectra CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
+# OpenCV (Debian's libopencv-dev): Canny and the filters of the photo stage,
+# and cv::pencilSketch as its baseline; private to photic_core, so no public
+# header sees it (docs/photo.md).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc photo)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -66,7 +70,7 @@ target_compile_definitions(photic_core PRIVATE _USE_MATH_DEFINES)
 target_link_libraries(photic_core
   PUBLIC TBB::tbb
   PRIVATE OpenMeshCore OpenMeshTools nlohmann_json::nlohmann_json embree Eigen3::Eigen Spectra::Spectra
-          OpenImageIO::OpenImageIO PkgConfig::CAIRO)
+          OpenImageIO::OpenImageIO PkgConfig::CAIRO opencv_core opencv_imgproc opencv_photo)
 
 if(PHOTIC_FUZZ)
   add_subdirectory(fuzz)

@@ -21,22 +21,24 @@ struct PixelChain {
   bool closed = false;
 };
 
-// The chains of the pixels with edge[y · width + x] != 0. Pixels are linked
-// by m-adjacency (4-neighbours, and diagonal neighbours only where no
-// 4-neighbour of both is an edge pixel), so a staircase of a thin edge is one
-// path, not a row of three-way junctions. Pixels with more than two such
-// neighbours are junctions; touching junctions form one junction; chains
-// run between junctions and free ends, spurs shorter than minChainPixels are
-// cut (never below two branches at a junction), the two branches with the
-// smallest turn continue each other through a junction while the turn is at
-// most maxTurnDegrees (a junction left with two branches always joins them),
-// and with linkGaps free ends are joined across gaps (gapPixels, turn of
-// each end towards the other at most maxTurnDegrees; closest pairs first).
-// Closed loops come out with closed = true, the first pixel not repeated.
-// Chains of fewer than minChainPixels pixels are dropped. Canonical form
-// and order: an open chain runs from its end first in raster order, a
-// closed one starts at its pixel first in raster order and goes on to the
-// earlier of that pixel's two neighbours in the chain; chains are sorted
+// The chains of the pixels with edge[y · width + x] != 0 (docs/photo.md,
+// "Linking"). The pixels form the m-adjacency graph of pixel_graph.h
+// (staircase corners cleared, with linkGaps single missing pixels after
+// free ends filled). Pixels with more than two neighbours are junctions;
+// touching junctions, and junctions joined by a branch of at most four
+// pixels, are one junction. Branches run between junctions and free ends;
+// spurs (a junction to a free end) shorter than minChainPixels are cut,
+// shortest first, never leaving a junction fewer than two branches. At a
+// junction the two branches with the smallest turning angle continue each
+// other while it is at most maxTurnDegrees, then the next pair (a junction
+// left with two branches always joins them). With linkGaps, free chain ends
+// at most gapPixels apart are then joined, closest first, when each points
+// at the other within maxTurnDegrees (both ends of one chain: it closes).
+// Loops come out with closed = true, the first pixel not repeated. Chains
+// of fewer than minChainPixels pixels are dropped. Canonical form and
+// order: an open chain runs from its end first in raster order, a closed
+// one starts at its pixel first in raster order and goes on to the earlier
+// of that pixel's two neighbours in the chain; chains are sorted
 // lexicographically by their pixels. Deterministic (sequential).
 std::vector<PixelChain> linkEdgePixels(const std::vector<std::uint8_t>& edge, int width, int height,
                                        const LinkParameters& params);

@@ -1,15 +1,19 @@
 // Synthetic photographs with known edges: shapes of flat grey on a flat
 // background, anti-aliased by 4 × 4 supersampling, so an edge lies where the
-// shape's boundary is, at any size.
+// shape's boundary is, at any size; and the checks the photo tests share.
 #pragma once
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <random>
+#include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "photic/core/RasterImage.h"
+#include "photic/core/error.h"
 #include "photic/core/vec.h"
 #include "photic/photo/edges.h"
 
@@ -83,6 +87,19 @@ inline double chainLength(const EdgeChain& c) {
   for (std::size_t i = 1; i < c.points.size(); ++i) length += norm(c.points[i] - c.points[i - 1]);
   if (c.closed && c.points.size() > 2) length += norm(c.points.front() - c.points.back());
   return length;
+}
+
+// call() throws ParameterError with a one-line message naming `field`.
+template <class Call>
+void expectParameterErrorNaming(Call&& call, const std::string& field) {
+  try {
+    call();
+    ADD_FAILURE() << "expected ParameterError for " << field;
+  } catch (const ParameterError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(field), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
 }
 
 }  // namespace photic::testing

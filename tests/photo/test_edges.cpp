@@ -50,12 +50,12 @@ TEST(EdgeChains, FilledDiskGivesOneClosedChainOnItsCircle) {
   const EdgeChain& c = chains[0];
   EXPECT_TRUE(c.closed);
   for (Vec2 p : c.points) EXPECT_NEAR(norm(p - centre), radius, 1.0) << p.x << ", " << p.y;
-  // One point per pixel of the boundary: between the 4- and 8-connected
-  // lengths of a digital circle (2πR / √2 · … ≈ 0.9 · 2πR… 2πR · 4/π).
+  // One point per pixel of an 8-connected digital circle: 8 R / √2 of them,
+  // 2√2 / π ≈ 0.90 of the circumference; smoothed, the polyline's length
+  // is the circumference.
   const double circumference = 2 * M_PI * radius;
-  EXPECT_GT(double(c.points.size()), 0.7 * circumference);
-  EXPECT_LT(double(c.points.size()), 1.3 * circumference);
-  EXPECT_NEAR(chainLength(c), circumference, 0.05 * circumference);
+  EXPECT_NEAR(double(c.points.size()), 2 * M_SQRT2 / M_PI * circumference, 0.03 * circumference);
+  EXPECT_NEAR(chainLength(c), circumference, 0.02 * circumference);
   expectStrengthsInRange(c);
 }
 
@@ -186,48 +186,23 @@ TEST(EdgeChains, DrawingAtTwiceTheSizeGivesChainsTwiceAsLong) {
   EXPECT_NEAR(largeTotal / smallTotal, 2.0, 0.04);
 }
 
-// ParameterError's message names the field.
-void expectParameterError(const EdgeParameters& p, const std::string& field) {
-  try {
-    edgeChains(flatImage(8, 8, 0.5), p);
-    FAIL() << "expected ParameterError for " << field;
-  } catch (const ParameterError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(field), std::string::npos) << what;
-    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-  }
-}
-
 TEST(EdgeChains, BadParametersThrowParameterErrorNamingTheField) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EdgeParameters p;
-  p.blurSigma = -1;
-  expectParameterError(p, "blurSigma");
-  p = {};
-  p.lowThreshold = nan;
-  expectParameterError(p, "lowThreshold");
-  p = {};
-  p.highThreshold = nan;
-  expectParameterError(p, "highThreshold");
-  p = {};
-  p.lowThreshold = 0.2;
-  p.highThreshold = 0.1;
-  expectParameterError(p, "lowThreshold");
-  p = {};
-  p.lowRatio = 1.5;
-  expectParameterError(p, "lowRatio");
-  p = {};
-  p.minChainPixels = 0;
-  expectParameterError(p, "minChainPixels");
-  p = {};
-  p.smoothing = std::numeric_limits<double>::infinity();
-  expectParameterError(p, "smoothing");
-  p = {};
-  p.continuationDegrees = 181;
-  expectParameterError(p, "continuationDegrees");
-  p = {};
-  p.gapPixels = -0.5;
-  expectParameterError(p, "gapPixels");
+  const RasterImage image = flatImage(8, 8, 0.5);
+  const auto expectRefused = [&](auto change, const std::string& field) {
+    EdgeParameters p;
+    change(p);
+    expectParameterErrorNaming([&] { edgeChains(image, p); }, field);
+  };
+  expectRefused([](EdgeParameters& p) { p.blurSigma = -1; }, "blurSigma");
+  expectRefused([&](EdgeParameters& p) { p.lowThreshold = nan; }, "lowThreshold");
+  expectRefused([&](EdgeParameters& p) { p.highThreshold = nan; }, "highThreshold");
+  expectRefused([](EdgeParameters& p) { p.lowThreshold = 0.2, p.highThreshold = 0.1; }, "lowThreshold");
+  expectRefused([](EdgeParameters& p) { p.lowRatio = 1.5; }, "lowRatio");
+  expectRefused([](EdgeParameters& p) { p.minChainPixels = 0; }, "minChainPixels");
+  expectRefused([](EdgeParameters& p) { p.smoothing = std::numeric_limits<double>::infinity(); }, "smoothing");
+  expectRefused([](EdgeParameters& p) { p.continuationDegrees = 181; }, "continuationDegrees");
+  expectRefused([](EdgeParameters& p) { p.gapPixels = -0.5; }, "gapPixels");
 }
 
 TEST(EdgeChains, InconsistentImageThrowsParameterError) {

@@ -44,6 +44,14 @@ LinkParameters params(int minChain = 3, bool gaps = false) {
 
 std::vector<PixelChain> link(const Map& m, const LinkParameters& p) { return linkEdgePixels(m.edge, m.width, m.height, p); }
 
+// The map's one chain (a failure, and an empty chain, where there is not
+// exactly one).
+PixelChain onlyChain(const Map& m, const LinkParameters& p) {
+  const auto chains = link(m, p);
+  EXPECT_EQ(chains.size(), 1u);
+  return chains.size() == 1 ? chains[0] : PixelChain{};
+}
+
 int count(const Map& m) {
   int n = 0;
   for (auto e : m.edge) n += e;
@@ -63,9 +71,8 @@ TEST(LinkChains, StaircaseIsOnePathWithoutItsCornerPixels) {
                       "...###.....",
                       ".....####..",
                       "........###"});
-  const auto chains = link(m, params());
-  ASSERT_EQ(chains.size(), 1u);
-  const PixelChain& c = chains[0];
+  const PixelChain c = onlyChain(m, params());
+  ASSERT_FALSE(c.pixels.empty());
   EXPECT_FALSE(c.closed);
   EXPECT_EQ(c.pixels.front(), 0);  // starts at its raster-first end
   EXPECT_EQ(c.pixels.back(), m.width * m.height - 1);
@@ -80,10 +87,9 @@ TEST(LinkChains, ShortSpurIsCutAndTheLineStaysWhole) {
   const Map m = draw({"..........#.........",
                       "..........#.........",
                       "####################"});
-  const auto chains = link(m, params(4));
-  ASSERT_EQ(chains.size(), 1u);
-  EXPECT_EQ(chains[0].pixels.size(), 20u);
-  for (int p : chains[0].pixels) EXPECT_EQ(p / m.width, 2);
+  const PixelChain c = onlyChain(m, params(4));
+  EXPECT_EQ(c.pixels.size(), 20u);
+  for (int p : c.pixels) EXPECT_EQ(p / m.width, 2);
 }
 
 TEST(LinkChains, JunctionOfShortBranchesKeepsTheStraightestTwo) {
@@ -92,9 +98,8 @@ TEST(LinkChains, JunctionOfShortBranchesKeepsTheStraightestTwo) {
   const Map m = draw({"....#....",
                       "....#....",
                       "#########"});
-  const auto chains = link(m, params(6));
-  ASSERT_EQ(chains.size(), 1u);
-  EXPECT_EQ(chains[0].pixels.size(), 9u);
+  const PixelChain c = onlyChain(m, params(6));
+  EXPECT_EQ(c.pixels.size(), 9u);
 }
 
 TEST(LinkChains, CrossingPairsTheStraightBranches) {
@@ -172,12 +177,11 @@ TEST(LinkChains, RingIsClosedAndStartsAtItsFirstPixel) {
                       ".#......#.",
                       "..#....#..",
                       "...####..."});
-  const auto chains = link(m, params());
-  ASSERT_EQ(chains.size(), 1u);
-  EXPECT_TRUE(chains[0].closed);
-  EXPECT_EQ(int(chains[0].pixels.size()), count(m));
-  EXPECT_EQ(chains[0].pixels[0], 3);
-  EXPECT_LT(chains[0].pixels[1], chains[0].pixels.back());
+  const PixelChain c = onlyChain(m, params());
+  ASSERT_EQ(int(c.pixels.size()), count(m));
+  EXPECT_TRUE(c.closed);
+  EXPECT_EQ(c.pixels[0], 3);
+  EXPECT_LT(c.pixels[1], c.pixels.back());
 }
 
 // A digital circle of radius 9 with two pixels of it missing at the top:
@@ -208,18 +212,16 @@ TEST(LinkChains, LoopWithASpurBecomesAClosedLoop) {
                       ".#......#...",
                       "..#....#....",
                       "...####....."});
-  const auto chains = link(m, params(5));
-  ASSERT_EQ(chains.size(), 1u);
-  EXPECT_TRUE(chains[0].closed);
+  const PixelChain c = onlyChain(m, params(5));
+  EXPECT_TRUE(c.closed);
 }
 
 TEST(LinkChains, ChainsShorterThanTheMinimumAreDropped) {
   const Map m = draw({"###.......",
                       "..........",
                       "...#######"});
-  const auto chains = link(m, params(5));
-  ASSERT_EQ(chains.size(), 1u);
-  EXPECT_EQ(chains[0].pixels.size(), 7u);
+  const PixelChain c = onlyChain(m, params(5));
+  EXPECT_EQ(c.pixels.size(), 7u);
 }
 
 }  // namespace

@@ -49,23 +49,14 @@ TEST(PencilSketch, GreyOpaqueImageWhiteWhereFlatDarkWhereTextured) {
 
 TEST(PencilSketch, BadParametersThrowParameterErrorNamingTheField) {
   const RasterImage image = flatImage(16, 16, 0.5);
-  const auto expectError = [&](PencilSketchParameters p, const std::string& field) {
-    try {
-      pencilSketchBaseline(image, p);
-      FAIL() << "expected ParameterError for " << field;
-    } catch (const ParameterError& e) {
-      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-    }
+  const auto expectRefused = [&](auto change, const std::string& field) {
+    PencilSketchParameters p;
+    change(p);
+    expectParameterErrorNaming([&] { pencilSketchBaseline(image, p); }, field);
   };
-  PencilSketchParameters p;
-  p.sigmaS = 0;
-  expectError(p, "sigmaS");
-  p = {};
-  p.sigmaR = std::numeric_limits<double>::quiet_NaN();
-  expectError(p, "sigmaR");
-  p = {};
-  p.shadeFactor = 0.5;
-  expectError(p, "shadeFactor");
+  expectRefused([](PencilSketchParameters& p) { p.sigmaS = 0; }, "sigmaS");
+  expectRefused([](PencilSketchParameters& p) { p.sigmaR = std::numeric_limits<double>::quiet_NaN(); }, "sigmaR");
+  expectRefused([](PencilSketchParameters& p) { p.shadeFactor = 0.5; }, "shadeFactor");
   EXPECT_THROW(pencilSketchBaseline(RasterImage{}), ParameterError);
 }
 

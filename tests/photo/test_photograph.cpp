@@ -48,6 +48,28 @@ std::vector<std::uint8_t> gradientSamples(int width, int height, int channels) {
 
 void writeText(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
+// CRC-32 (ISO-HDLC, as PNG chunks carry it) of the bytes.
+std::uint32_t crc32(const std::string& bytes) {
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (unsigned char b : bytes) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+  }
+  return ~c;
+}
+
+std::string bigEndian(std::uint32_t v) {
+  return {char(v >> 24), char((v >> 16) & 0xFF), char((v >> 8) & 0xFF), char(v & 0xFF)};
+}
+
+// A PNG that claims width × height RGB pixels and holds none (an empty
+// IDAT chunk: the decoder reads the header up to it).
+std::string pngHeader(std::uint32_t width, std::uint32_t height) {
+  const std::string ihdr = "IHDR" + bigEndian(width) + bigEndian(height) + std::string("\x08\x02\x00\x00\x00", 5);
+  return std::string("\x89PNG\r\n\x1a\n", 8) + bigEndian(13) + ihdr + bigEndian(crc32(ihdr)) + bigEndian(0) + "IDAT" +
+         bigEndian(crc32("IDAT")) + bigEndian(0) + "IEND" + bigEndian(crc32("IEND"));
+}
+
 // readPhotograph(path) throws InputError, one line, starting with the path
 // and containing `problem`.
 void expectInputError(const fs::path& path, const std::string& problem) {
@@ -129,6 +151,10 @@ TEST(ReadPhotograph, BadFilesThrowInputErrorNamingTheFile) {
   expectInputError(dir.path / "text.png", "not an image file");
   writeText(dir.path / "noise.xyz", std::string(300, 'q'));
   expectInputError(dir.path / "noise.xyz", "not an image file");
+
+  // 20000 × 20000 = 4 · 10^8 pixels: refused before anything is decoded.
+  writeText(dir.path / "huge.png", pngHeader(20000, 20000));
+  expectInputError(dir.path / "huge.png", "image too large");
 
   // A valid PNG and JPEG cut short: damaged data, not a half-grey picture.
   RasterImage scene = photic::testing::shapesScene(0.5);

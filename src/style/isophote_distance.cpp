@@ -109,7 +109,7 @@ std::vector<std::array<int, 2>> chainNeighbours(const std::vector<Segment>& segm
 
 struct Nearest {
   int segment = -1;
-  double d2 = INFINITY;
+  double d2 = INFINITY, d = INFINITY;
 };
 
 }  // namespace
@@ -172,25 +172,13 @@ std::vector<float> isophoteDistances(const std::vector<float>& g, int w, int h, 
     }
   const std::vector<std::array<int, 2>> chain = chainNeighbours(segments);
 
-  // Offering segment s to a pixel walks along the isophote from s while a
-  // neighbouring piece is nearer, so the pixel ends on the piece holding its
-  // foot point (exact for a straight isophote), not merely the one handed on.
   std::vector<Nearest> best(std::size_t(w) * h);
   auto offer = [&](int x, int y, int s) {
     if (x < 0 || y < 0 || x >= w || y >= h) return;
     Nearest& b = best[std::size_t(y) * w + x];
     if (b.segment == s) return;
-    const Vec2 p = centre(x, y);
-    double d2 = squaredDistance(p, segments[s]);
-    for (bool moved = true; moved;) {
-      moved = false;
-      for (int next : chain[s])
-        if (next >= 0) {
-          const double dn = squaredDistance(p, segments[next]);
-          if (dn < d2) s = next, d2 = dn, moved = true;
-        }
-    }
-    if (d2 < b.d2) b = {s, d2};
+    const double d2 = squaredDistance(centre(x, y), segments[s]);
+    if (d2 < b.d2) b = {s, d2, std::sqrt(d2)};
   };
   for (int s = 0; s < int(segments.size()); ++s) {
     const auto [cx, cy] = cellOf[s];
@@ -203,33 +191,59 @@ std::vector<float> isophoteDistances(const std::vector<float>& g, int w, int h, 
     }
   }
 
-  auto pull = [&](int x, int y, int nx, int ny) {
+  // A neighbour `step` away whose nearest isophote is d_n away cannot hand
+  // on anything nearer than d_n - step, so it is skipped when the pixel
+  // already has that (most pulls, away from the isophotes).
+  auto pull = [&](int x, int y, int nx, int ny, double step) {
     if (nx < 0 || ny < 0 || nx >= w || ny >= h) return;
-    const int s = best[std::size_t(ny) * w + nx].segment;
-    if (s >= 0) offer(x, y, s);
+    const Nearest& n = best[std::size_t(ny) * w + nx];
+    if (n.segment < 0 || best[std::size_t(y) * w + x].d <= n.d - step) return;
+    offer(x, y, n.segment);
   };
+  constexpr double kSide = 1, kDiagonal = 1.4142135623730951;
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      pull(x, y, x - 1, y);
-      pull(x, y, x - 1, y - 1);
-      pull(x, y, x, y - 1);
-      pull(x, y, x + 1, y - 1);
+      pull(x, y, x - 1, y, kSide);
+      pull(x, y, x - 1, y - 1, kDiagonal);
+      pull(x, y, x, y - 1, kSide);
+      pull(x, y, x + 1, y - 1, kDiagonal);
     }
-    for (int x = w - 1; x >= 0; --x) pull(x, y, x + 1, y);
+    for (int x = w - 1; x >= 0; --x) pull(x, y, x + 1, y, kSide);
   }
   for (int y = h - 1; y >= 0; --y) {
     for (int x = w - 1; x >= 0; --x) {
-      pull(x, y, x + 1, y);
-      pull(x, y, x + 1, y + 1);
-      pull(x, y, x, y + 1);
-      pull(x, y, x - 1, y + 1);
+      pull(x, y, x + 1, y, kSide);
+      pull(x, y, x + 1, y + 1, kDiagonal);
+      pull(x, y, x, y + 1, kSide);
+      pull(x, y, x - 1, y + 1, kDiagonal);
     }
-    for (int x = 0; x < w; ++x) pull(x, y, x - 1, y);
+    for (int x = 0; x < w; ++x) pull(x, y, x - 1, y, kSide);
   }
 
+  // Each pixel's segment walked along its isophote while a neighbouring
+  // piece is nearer, so the pixel ends on the piece holding its foot point
+  // (exact for a straight isophote) where the passes handed on a piece of
+  // the right isophote but not the nearest one.
   const float none = float(std::hypot(double(w), double(h)));
   std::vector<float> out(best.size());
-  for (std::size_t i = 0; i < best.size(); ++i) out[i] = best[i].segment >= 0 ? float(std::sqrt(best[i].d2)) : none;
+  detail::parallelFor(best.size(), 4096, [&](std::size_t i) {
+    int s = best[i].segment;
+    if (s < 0) {
+      out[i] = none;
+      return;
+    }
+    const Vec2 p = centre(int(i % std::size_t(w)), int(i / std::size_t(w)));
+    double d2 = best[i].d2;
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (int next : chain[s])
+        if (next >= 0) {
+          const double dn = squaredDistance(p, segments[next]);
+          if (dn < d2) s = next, d2 = dn, moved = true;
+        }
+    }
+    out[i] = float(std::sqrt(d2));
+  });
   return out;
 }
 

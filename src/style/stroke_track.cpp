@@ -35,9 +35,13 @@ std::size_t segmentOf(const std::vector<double>& s, double x) {
   return std::min(i, s.size() - 2);
 }
 
-Track emptyLike(const Track& in) {
+// An empty track with `in`'s channels, room for `points` points.
+Track emptyLike(const Track& in, std::size_t points) {
   Track out;
+  out.points.reserve(points);
   out.channels.resize(in.channels.size());
+  for (std::size_t c = 0; c < in.channels.size(); ++c)
+    if (!in.channels[c].empty()) out.channels[c].reserve(points);
   return out;
 }
 
@@ -69,7 +73,7 @@ Neighbours neighboursAt(const std::vector<double>& s, bool closed, int i, double
 }
 
 Track subTrack(const Track& in, const std::vector<double>& s, double a, double b) {
-  Track out = emptyLike(in);
+  Track out = emptyLike(in, 0);
   const std::size_t n = in.points.size();
   if (n < 2 || s.size() < 2) return out;
   const double total = s.back();
@@ -98,14 +102,18 @@ void subdivide(Track& track, double spacing) {
   const std::size_t n = track.points.size();
   if (n < 2 || !(spacing > 0)) return;
   const std::size_t segments = track.closed ? n : n - 1;
-  Track out = emptyLike(track);
-  out.closed = track.closed;
   const std::vector<double> s = arcLengths(track.points, track.closed);
+  // (less a hair, so a length of exactly k spacings is k parts, not k + 1)
+  auto partsOf = [&](double len) { return int(std::min(1e6, std::ceil(len / spacing - 1e-9))); };
+  bool split = false;  // no segment to split: nothing to copy
+  for (std::size_t i = 0; i < segments && !split; ++i) split = partsOf(s[i + 1] - s[i]) > 1;
+  if (!split) return;
+  Track out = emptyLike(track, n + std::size_t(s.back() / spacing) + 1);
+  out.closed = track.closed;
   for (std::size_t i = 0; i < segments; ++i) {
     appendVertex(track, i, out);
     const double len = s[i + 1] - s[i];
-    // (less a hair, so a length of exactly k spacings is k parts, not k + 1)
-    const int parts = int(std::min(1e6, std::ceil(len / spacing - 1e-9)));
+    const int parts = partsOf(len);
     for (int k = 1; k < parts; ++k) appendAt(track, s, i, s[i] + len * k / parts, out);
   }
   if (!track.closed) appendVertex(track, n - 1, out);
@@ -113,7 +121,7 @@ void subdivide(Track& track, double spacing) {
 }
 
 void cleanTrack(Track& track) {
-  Track out = emptyLike(track);
+  Track out = emptyLike(track, track.points.size());
   out.closed = track.closed;
   for (std::size_t i = 0; i < track.points.size(); ++i) {
     const Vec2 p = track.points[i];

@@ -9,9 +9,9 @@
 // passes (down, then up; each row both ways) hand every pixel its
 // neighbours' nearest segments: the 8-neighbour sequential EDT's shape
 // (8SSEDT), carrying segments instead of offsets, with exact point-to-segment
-// distances. A segment handed on is first walked along its isophote to the
+// distances. Last, each pixel's segment is walked along its isophote to the
 // nearest piece for that pixel, which removes the propagation's misses where
-// the foot point lies on a piece no neighbour holds: exact for straight
+// the foot point lies on a piece no neighbour handed on: exact for straight
 // isophotes (float storage aside), and on a radial ramp within the chords'
 // own error (tests/style/test_thickness_isophote.cpp).
 #include <algorithm>

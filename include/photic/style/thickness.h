@@ -216,8 +216,8 @@ std::vector<double> isophoteLevels(int count);
 // segments; no isophote runs through a cell with a negative corner. Each
 // pixel gets the Euclidean distance (grid px) from its centre to the nearest
 // segment, found by a two-pass raster propagation of nearest segments over 8
-// neighbours (8SSEDT's shape, with exact point-to-segment distances), each
-// segment handed on walked along its isophote to the piece nearest the
+// neighbours (8SSEDT's shape, with exact point-to-segment distances), then
+// each pixel's segment walked along its isophote to the piece nearest the
 // pixel: exact where isophotes are straight. With no isophote at all: the
 // grid's diagonal.
 // Throws ParameterError for a size mismatch, width or height < 1, levels

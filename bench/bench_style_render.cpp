@@ -73,10 +73,7 @@ const int registered = [] {
     for (const char* model : {"bunny", "nefertiti"})
       benchmark::RegisterBenchmark(("style_render/" + toString(m) + "/" + model).c_str(), BM_style_render, m,
                                    std::string(model))
-          ->Unit(benchmark::kMillisecond)
-          ->MinTime(1.0)
-          ->Repetitions(3)
-          ->ReportAggregatesOnly(true);
+          ->Unit(benchmark::kMillisecond)->MinTime(1.0)->Repetitions(3)->ReportAggregatesOnly(true);
   return 0;
 }();
 

@@ -21,6 +21,7 @@ using namespace style_detail;
 
 constexpr const char* kMediumNames[] = {"ink", "dry-brush", "wet-brush", "thick-brush", "charcoal", "pencil"};
 constexpr int kTile = 64;  // pixels per tile side: a tile's buffers stay in cache
+constexpr double kMaxCoordinate = 1e6;  // pixels, for control disk centres and radii
 
 double unitClamp(double v) { return v > 0 ? std::min(v, 1.0) : 0.0; }
 Vec3 unitClamp(Vec3 c) { return {unitClamp(c.x), unitClamp(c.y), unitClamp(c.z)}; }
@@ -62,6 +63,16 @@ void validateStroke(const MediaStroke& s, std::size_t i) {
     validate(s.curve);
   } catch (const ParameterError& e) {
     throw ParameterError(what + ": " + e.what());
+  }
+  // Far beyond any image: texture coordinates in float and tile indices in
+  // int stay exact well inside this.
+  for (std::size_t j = 0; j < s.curve.disks.size(); ++j) {
+    const Disk& d = s.curve.disks[j];
+    if (!(std::abs(d.centre.x) <= kMaxCoordinate && std::abs(d.centre.y) <= kMaxCoordinate &&
+          d.radius <= kMaxCoordinate))
+      throw ParameterError(what + ": control disk " + std::to_string(j) + " (" + numberText(d.centre.x) + ", " +
+                           numberText(d.centre.y) + "; " + numberText(d.radius) + ") lies beyond " +
+                           numberText(kMaxCoordinate) + " pixels");
   }
 }
 
@@ -198,10 +209,11 @@ RasterImage renderMedia(const std::vector<MediaStroke>& strokes, const MediaOpti
       if (!(hi[0] >= -margin && hi[1] >= -margin && lo[0] < options.width + margin &&
             lo[1] < options.height + margin))
         continue;
-      const int bx0 = std::clamp(int(std::floor((lo[0] - margin) / kTile)), 0, tilesX - 1);
-      const int bx1 = std::clamp(int(std::floor((hi[0] + margin) / kTile)), 0, tilesX - 1);
-      const int by0 = std::clamp(int(std::floor((lo[1] - margin) / kTile)), 0, tilesY - 1);
-      const int by1 = std::clamp(int(std::floor((hi[1] + margin) / kTile)), 0, tilesY - 1);
+      const auto tileOf = [](double v, int tiles) {
+        return int(std::clamp(std::floor(v / kTile), 0.0, double(tiles - 1)));
+      };
+      const int bx0 = tileOf(lo[0] - margin, tilesX), bx1 = tileOf(hi[0] + margin, tilesX);
+      const int by0 = tileOf(lo[1] - margin, tilesY), by1 = tileOf(hi[1] + margin, tilesY);
       for (int by = by0; by <= by1; ++by)
         for (int bx = bx0; bx <= bx1; ++bx) bins[std::size_t(by) * std::size_t(tilesX) + std::size_t(bx)].push_back({int(i), int(t)});
     }

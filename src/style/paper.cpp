@@ -153,6 +153,9 @@ Paper paperFromImage(const RasterImage& image, double roughness) {
 double paperHeight(const Paper& paper, double x, double y) {
   if (paper.width < 1 || paper.height < 1 || paper.heights.empty()) return 1;
   if (!std::isfinite(x) || !std::isfinite(y)) return 1;
+  // Far coordinates wrap first, so the texel index fits an integer.
+  if (!(std::abs(x) < 1e15)) x = std::fmod(x, double(paper.width));
+  if (!(std::abs(y) < 1e15)) y = std::fmod(y, double(paper.height));
   const double fx = std::floor(x), fy = std::floor(y);
   const auto wrap = [](std::int64_t k, int n) { return std::size_t(((k % n) + n) % n); };
   const std::size_t x0 = wrap(std::int64_t(fx), paper.width), x1 = wrap(std::int64_t(fx) + 1, paper.width);

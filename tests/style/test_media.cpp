@@ -298,9 +298,23 @@ TEST(MediaRender, BadOptionsAndStrokesAreOneLineErrors) {
   EXPECT_NE(withStroke([](MediaStroke& s) { s.curve.disks[2].radius = -1; }).find("media stroke 1"),
             std::string::npos);
   EXPECT_NE(withStroke([](MediaStroke& s) { s.medium = static_cast<Medium>(17); }).find("medium"), std::string::npos);
+  EXPECT_NE(withStroke([](MediaStroke& s) { s.curve.disks[1].centre.x = 1e7; }).find("control disk 1"),
+            std::string::npos);
   // No strokes at all: a transparent image.
   const RasterImage none = renderMedia({}, optionsOf(8, 8));
   EXPECT_EQ(none.rgba, std::vector<std::uint8_t>(8 * 8 * 4, 0));
+}
+
+// Strokes with no area or away from the image draw nothing; a stroke
+// larger than the image covers it.
+TEST(MediaRender, DegenerateAndFarStrokes) {
+  const MediaOptions o = optionsOf(40, 40);
+  const std::vector<std::uint8_t> clear(40 * 40 * 4, 0);
+  EXPECT_EQ(renderMedia({strokeOf(constantSegment({5, 5}, {35, 30}, 0), Medium::Ink)}, o).rgba, clear);
+  EXPECT_EQ(renderMedia({strokeOf(constantSegment({-500, 5}, {-100, 30}, 20), Medium::Pencil)}, o).rgba, clear);
+  const RasterImage big =
+      renderMedia({strokeOf(constantSegment({-1000, 20}, {1000, 20}, 5000), Medium::ThickBrush, {0.5, 0.5, 0.5})}, o);
+  for (std::size_t i = 3; i < big.rgba.size(); i += 4) ASSERT_EQ(big.rgba[i], 255);
 }
 
 }  // namespace

@@ -35,22 +35,11 @@ inline DiskBSpline constantSegment(Vec2 a, Vec2 b, double radius, int disks = 6)
 
 inline MediaStroke strokeOf(DiskBSpline curve, Medium medium, Vec3 colour = {0, 0, 0}, double opacity = 1,
                             std::uint64_t seed = 7) {
-  MediaStroke s;
-  s.curve = std::move(curve);
-  s.medium = medium;
-  s.colour = colour;
-  s.opacity = opacity;
-  s.seed = seed;
-  return s;
+  return {.curve = std::move(curve), .medium = medium, .colour = colour, .opacity = opacity, .seed = seed};
 }
 
 inline MediaOptions optionsOf(int width, int height, const Paper* paper = nullptr) {
-  MediaOptions o;
-  o.width = width;
-  o.height = height;
-  o.scale = 1;
-  o.paper = paper;
-  return o;
+  return {.width = width, .height = height, .scale = 1, .paper = paper};
 }
 
 inline const std::uint8_t* pixel(const RasterImage& image, int x, int y) {

@@ -106,7 +106,8 @@ struct MediaOptions {
 // the boundary. Textures are documented in docs/media.md.
 // Bytes: round(255 v) of the final colour and alpha; the same for a fixed
 // seed at any thread count. Throws ParameterError naming the option or the
-// stroke (its index) and the field.
+// stroke (its index) and the field; control disks must lie within 10⁶
+// pixels of the origin (centres and radii).
 RasterImage renderMedia(const std::vector<MediaStroke>& strokes, const MediaOptions& options);
 
 }  // namespace photic

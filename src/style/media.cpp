@@ -215,7 +215,8 @@ RasterImage renderMedia(const std::vector<MediaStroke>& strokes, const MediaOpti
       const int bx0 = tileOf(lo[0] - margin, tilesX), bx1 = tileOf(hi[0] + margin, tilesX);
       const int by0 = tileOf(lo[1] - margin, tilesY), by1 = tileOf(hi[1] + margin, tilesY);
       for (int by = by0; by <= by1; ++by)
-        for (int bx = bx0; bx <= bx1; ++bx) bins[std::size_t(by) * std::size_t(tilesX) + std::size_t(bx)].push_back({int(i), int(t)});
+        for (int bx = bx0; bx <= bx1; ++bx)
+          bins[std::size_t(by) * std::size_t(tilesX) + std::size_t(bx)].push_back({int(i), int(t)});
     }
   }
 
@@ -232,7 +233,8 @@ RasterImage renderMedia(const std::vector<MediaStroke>& strokes, const MediaOpti
     StrokeTile tile(tx0 - margin, ty0 - margin, kTile + 2 * margin, kTile + 2 * margin);
     for (std::size_t e = 0; e < entries.size();) {
       const int s = entries[e].stroke;
-      for (; e < entries.size() && entries[e].stroke == s; ++e) tile.draw(prepared[std::size_t(s)], entries[e].triangle);
+      for (; e < entries.size() && entries[e].stroke == s; ++e)
+        tile.draw(prepared[std::size_t(s)], entries[e].triangle);
       if (tile.empty()) continue;
       const MediaStroke& stroke = strokes[std::size_t(s)];
       MarkContext ctx;

@@ -47,7 +47,9 @@ inline double valueNoise(std::uint64_t seed, double x) {
 // periods in x and y stretch the features and still tile); 0 does not wrap.
 inline double valueNoise(std::uint64_t seed, double x, double y, std::int64_t periodX, std::int64_t periodY) {
   const double fx = std::floor(x), fy = std::floor(y);
-  const auto wrap = [](std::int64_t k, std::int64_t period) { return period > 0 ? ((k % period) + period) % period : k; };
+  const auto wrap = [](std::int64_t k, std::int64_t period) {
+    return period > 0 ? ((k % period) + period) % period : k;
+  };
   const std::int64_t i0 = wrap(std::int64_t(fx), periodX), i1 = wrap(std::int64_t(fx) + 1, periodX);
   const std::int64_t j0 = wrap(std::int64_t(fy), periodY), j1 = wrap(std::int64_t(fy) + 1, periodY);
   const double u = fade(x - fx), v = fade(y - fy);

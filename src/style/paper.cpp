@@ -128,7 +128,9 @@ Paper proceduralPaper(const PaperParameters& params, std::uint64_t seed) {
   return withHeights(n, n, std::move(field), params.roughness, 0.03 + 0.05 * params.roughness);
 }
 
-Paper proceduralPaper(const std::string& kind, std::uint64_t seed) { return proceduralPaper(paperParameters(kind), seed); }
+Paper proceduralPaper(const std::string& kind, std::uint64_t seed) {
+  return proceduralPaper(paperParameters(kind), seed);
+}
 
 Paper paperFromImage(const RasterImage& image, double roughness) {
   if (image.width < 1 || image.height < 1)

@@ -47,7 +47,9 @@ PencilGradeInfo pencilGradeInfo(PencilGrade grade) {
   return info;
 }
 
-double pencilPressure(double strokePressure, double rho) { return unitClamp(strokePressure) * (1 - 0.8 * unitClamp(rho)); }
+double pencilPressure(double strokePressure, double rho) {
+  return unitClamp(strokePressure) * (1 - 0.8 * unitClamp(rho));
+}
 
 double graphiteDeposit(double height, double pressure, PencilGrade grade) {
   const PencilGradeInfo g = pencilGradeInfo(grade);

@@ -61,8 +61,8 @@ MarkSample dryBrush(const MarkContext& ctx, const Frame& f) {
   const double wavelength = 6 + 14 * hash01(bs, 2);
   const double ink = 0.75 * valueNoise(bs, f.s / wavelength) + 0.25 * valueNoise(hashOf(bs, 3), f.s / 2);
   const double lift = valueNoise(hashOf(ctx.seed, 4), f.s / 35) - 0.5;
-  const double dryness = 0.05 + 0.6 * f.along * f.along + 0.35 * std::pow(f.rho, 4) + 0.25 * (1 - ctx.pressure) +
-                         0.25 * lift;
+  const double dryness = 0.05 + 0.6 * f.along * f.along + 0.35 * (f.rho * f.rho) * (f.rho * f.rho) +
+                         0.25 * (1 - ctx.pressure) + 0.25 * lift;
   const double paints = smoothstep(dryness - 0.06, dryness + 0.06, ink * (0.55 + 0.45 * load) + 0.12);
   const double profile = 0.85 + 0.15 * std::sin(kPi * b.within);
   return {paints * profile * (0.7 + 0.3 * load) * (0.8 + 0.2 * f.height), 1, 0};

@@ -162,7 +162,8 @@ TEST(MediaRender, CoverageSumIsTheStrokeArea) {
     for (const double angle : {0.0, 0.3, 0.785}) {
       const double length = 120;
       const Vec2 a{30, 30}, b = a + Vec2{length * std::cos(angle), length * std::sin(angle)};
-      const RasterImage image = renderMedia({strokeOf(constantSegment(a, b, radius), Medium::Ink)}, optionsOf(200, 200));
+      const RasterImage image =
+          renderMedia({strokeOf(constantSegment(a, b, radius), Medium::Ink)}, optionsOf(200, 200));
       const double area = 2 * radius * length + kPi * radius * radius, sum = alphaSum(image);
       std::printf("r = %.1f angle %.3f: alpha sum %.2f, area %.2f, error %+.3f %%\n", radius, angle, sum, area,
                   100 * (sum - area) / area);
@@ -220,7 +221,8 @@ TEST(MediaRender, ADifferentSeedChangesTheTexture) {
     o.seed = 99;
     const RasterImage c = renderMedia({s}, o);
     int differ = 0, differOptions = 0;
-    for (std::size_t i = 0; i < a.rgba.size(); ++i) differ += a.rgba[i] != b.rgba[i], differOptions += a.rgba[i] != c.rgba[i];
+    for (std::size_t i = 0; i < a.rgba.size(); ++i)
+      differ += a.rgba[i] != b.rgba[i], differOptions += a.rgba[i] != c.rgba[i];
     EXPECT_GT(differ, 100) << toString(m);
     EXPECT_GT(differOptions, 100) << toString(m);
   }

@@ -106,7 +106,6 @@ void expectOverlapFollowsRule(Medium medium, Vec3 firstColour, Vec3 secondColour
   const MediaOptions o = optionsOf(80, 80);
   const RasterImage ia = renderMedia({a}, o), ib = renderMedia({b}, o), iab = renderMedia({a, b}, o);
   const Compositing rule = compositingOf(medium);
-  int checked = 0;
   for (int y = 33; y <= 46; ++y)
     for (int x = 33; x <= 46; ++x) {
       const auto pixelOf = [&](const RasterImage& im) {
@@ -119,9 +118,7 @@ void expectOverlapFollowsRule(Medium medium, Vec3 firstColour, Vec3 secondColour
       if (expected.alpha > 0.05)
         for (int c = 0; c < 3; ++c)
           ASSERT_NEAR(got.colour[c], expected.colour[c], 0.02) << toString(medium) << " at " << x << "," << y;
-      ++checked;
     }
-  EXPECT_EQ(checked, 14 * 14);
 }
 
 TEST(MediaRender, OverlapsFollowTheMediumsRule) {

@@ -158,7 +158,6 @@ TEST(PaperHeight, BilinearAndWrapping) {
 // tiles without a seam.
 TEST(BundledPapers, LoadAsTileableHeightFields) {
   const std::filesystem::path dir = std::filesystem::path(PHOTIC_SOURCE_DIR) / "assets/papers";
-  int found = 0;
   for (const char* name : {"HR_RoughPaper.png", "HR_PastelPaper_02.png", "mamurk_e_2.png"}) {
     const Paper paper = paperFromImage(readPng((dir / name).string()), 1);
     const FieldStats s = statsOf(paper);
@@ -168,9 +167,7 @@ TEST(BundledPapers, LoadAsTileableHeightFields) {
     EXPECT_EQ(s.min, 0.0);
     EXPECT_EQ(s.max, 1.0);
     EXPECT_LT(s.seamStep, 1.5 * s.meanStep) << name;
-    ++found;
   }
-  EXPECT_EQ(found, 3);
 }
 
 }  // namespace

@@ -16,7 +16,8 @@ namespace photic {
 // texel (x, y) is (x mod width, y mod height). reflectance: the colour of
 // the paper's top, components in [0, 1] (the bytes' scale, as the output
 // stage's colours). grainShading: how much a valley darkens the paper image,
-// colour = reflectance · (1 − grainShading · (1 − h)).
+// colour = reflectance · (1 − grainShading · (1 − h)); proceduralPaper and
+// paperFromImage set 0.03 + 0.05 · roughness (the grain shows, faintly).
 struct Paper {
   int width = 0, height = 0;
   std::vector<float> heights;
@@ -26,34 +27,38 @@ struct Paper {
 
 // The paper generator's knobs (texel units):
 //   roughness in [0, 1]: heights span [1 − roughness, 1] (0: a flat sheet);
-//   grain > 0: the size of the finest tooth in texels (octaves of value noise
-//     at grain · 2^k, k = 0..3, amplitudes 1, 0.5, 0.3, 0.2);
-//   fibres >= 0: fibre streaks per 1000 texels² (thin ridges 8–40 texels
-//     long, the felt of the sheet);
+//   grain > 0: the size of the finest tooth in texels;
+//   fibres >= 0: fibre streaks per 1000 texels² (thin ridges, a third of
+//     them grooves, 8–40 texels long, gently curving: the felt of the sheet);
 //   size >= 8: the square tile's side.
 struct PaperParameters {
   double roughness = 0.6;
-  double grain = 2.0;
+  double grain = 1.5;
   double fibres = 1.0;
   int size = 512;
 };
 
-// "smooth" (roughness 0.3, grain 1.2, fibres 0.5), "medium" (0.6, 2, 1),
-// "rough" (1, 3, 1.5); ParameterError listing the names otherwise.
+// "smooth" (roughness 0.3, grain 1, fibres 0.5), "medium" (0.6, 1.5, 1),
+// "rough" (1, 2, 1.5); ParameterError listing the names otherwise.
 PaperParameters paperParameters(const std::string& kind);
 
-// A tileable procedural paper: h = 1 − roughness · (1 − n), n the octave sum
-// plus fibres, normalised to [0, 1] over the tile. Deterministic for a seed.
-// Throws ParameterError naming a bad field.
+// A tileable procedural paper. n = four octaves of value noise at cells
+// grain · 2^k (k = 0..3, amplitudes 1, 0.7, 0.35, 0.15) over a domain warp
+// (bumps not shaped by the lattice), plus 0.45 × noise stretched 8 : 1 along
+// x (the felt's direction), percentile-normalised (below), plus the fibres,
+// normalised again and skewed up, n^0.7 (paper is a plateau with pits); then
+// h = 1 − roughness · (1 − n). Every octave has a whole number of cells per
+// tile, so the tile wraps without a seam. Deterministic for a seed. Throws
+// ParameterError naming a bad field.
 Paper proceduralPaper(const PaperParameters& params, std::uint64_t seed);
 Paper proceduralPaper(const std::string& kind, std::uint64_t seed);
 
 // A paper from a scanned or painted tile (e.g. the bundled assets/papers/):
 // h = 1 − roughness · (1 − Y'), Y' the pixel's luminance (Rec. 709 weights of
-// the bytes / 255) normalised to [0, 1] over the image (a uniform image gives
-// h = 1). The image is taken to tile. Throws ParameterError for an image of
-// size 0, one whose byte count is not 4 · width · height, or a roughness
-// outside [0, 1].
+// the bytes / 255) normalised over the image, its 0.5th and 99.5th
+// percentiles to 0 and 1, clamped (a uniform image gives h = 1). The image
+// is taken to tile. Throws ParameterError for an image of size 0, one whose
+// byte count is not 4 · width · height, or a roughness outside [0, 1].
 Paper paperFromImage(const RasterImage& image, double roughness = 1.0);
 
 // The height at texel coordinates (x, y) (texel centres at integers),

@@ -106,7 +106,6 @@ void expectOverlapFollowsRule(Medium medium, Vec3 firstColour, Vec3 secondColour
   const MediaOptions o = optionsOf(80, 80);
   const RasterImage ia = renderMedia({a}, o), ib = renderMedia({b}, o), iab = renderMedia({a, b}, o);
   const Compositing rule = compositingOf(medium);
-  int checked = 0;
   for (int y = 33; y <= 46; ++y)
     for (int x = 33; x <= 46; ++x) {
       const auto pixelOf = [&](const RasterImage& im) {
@@ -119,9 +118,7 @@ void expectOverlapFollowsRule(Medium medium, Vec3 firstColour, Vec3 secondColour
       if (expected.alpha > 0.05)
         for (int c = 0; c < 3; ++c)
           ASSERT_NEAR(got.colour[c], expected.colour[c], 0.02) << toString(medium) << " at " << x << "," << y;
-      ++checked;
     }
-  EXPECT_EQ(checked, 14 * 14);
 }
 
 TEST(MediaRender, OverlapsFollowTheMediumsRule) {
@@ -162,7 +159,8 @@ TEST(MediaRender, CoverageSumIsTheStrokeArea) {
     for (const double angle : {0.0, 0.3, 0.785}) {
       const double length = 120;
       const Vec2 a{30, 30}, b = a + Vec2{length * std::cos(angle), length * std::sin(angle)};
-      const RasterImage image = renderMedia({strokeOf(constantSegment(a, b, radius), Medium::Ink)}, optionsOf(200, 200));
+      const RasterImage image =
+          renderMedia({strokeOf(constantSegment(a, b, radius), Medium::Ink)}, optionsOf(200, 200));
       const double area = 2 * radius * length + kPi * radius * radius, sum = alphaSum(image);
       std::printf("r = %.1f angle %.3f: alpha sum %.2f, area %.2f, error %+.3f %%\n", radius, angle, sum, area,
                   100 * (sum - area) / area);
@@ -220,7 +218,8 @@ TEST(MediaRender, ADifferentSeedChangesTheTexture) {
     o.seed = 99;
     const RasterImage c = renderMedia({s}, o);
     int differ = 0, differOptions = 0;
-    for (std::size_t i = 0; i < a.rgba.size(); ++i) differ += a.rgba[i] != b.rgba[i], differOptions += a.rgba[i] != c.rgba[i];
+    for (std::size_t i = 0; i < a.rgba.size(); ++i)
+      differ += a.rgba[i] != b.rgba[i], differOptions += a.rgba[i] != c.rgba[i];
     EXPECT_GT(differ, 100) << toString(m);
     EXPECT_GT(differOptions, 100) << toString(m);
   }
@@ -298,9 +297,23 @@ TEST(MediaRender, BadOptionsAndStrokesAreOneLineErrors) {
   EXPECT_NE(withStroke([](MediaStroke& s) { s.curve.disks[2].radius = -1; }).find("media stroke 1"),
             std::string::npos);
   EXPECT_NE(withStroke([](MediaStroke& s) { s.medium = static_cast<Medium>(17); }).find("medium"), std::string::npos);
+  EXPECT_NE(withStroke([](MediaStroke& s) { s.curve.disks[1].centre.x = 1e7; }).find("control disk 1"),
+            std::string::npos);
   // No strokes at all: a transparent image.
   const RasterImage none = renderMedia({}, optionsOf(8, 8));
   EXPECT_EQ(none.rgba, std::vector<std::uint8_t>(8 * 8 * 4, 0));
+}
+
+// Strokes with no area or away from the image draw nothing; a stroke
+// larger than the image covers it.
+TEST(MediaRender, DegenerateAndFarStrokes) {
+  const MediaOptions o = optionsOf(40, 40);
+  const std::vector<std::uint8_t> clear(40 * 40 * 4, 0);
+  EXPECT_EQ(renderMedia({strokeOf(constantSegment({5, 5}, {35, 30}, 0), Medium::Ink)}, o).rgba, clear);
+  EXPECT_EQ(renderMedia({strokeOf(constantSegment({-500, 5}, {-100, 30}, 20), Medium::Pencil)}, o).rgba, clear);
+  const RasterImage big =
+      renderMedia({strokeOf(constantSegment({-1000, 20}, {1000, 20}, 5000), Medium::ThickBrush, {0.5, 0.5, 0.5})}, o);
+  for (std::size_t i = 3; i < big.rgba.size(); i += 4) ASSERT_EQ(big.rgba[i], 255);
 }
 
 }  // namespace

@@ -118,14 +118,15 @@ void appendImageLayer(std::string& out, const std::string& indent, const std::st
 // separated by a space.
 struct SvgPathSink {
   std::string& out;
+  bool first = true;
   void point(Vec2 p) const {
     appendNumber(out, p.x);
     out += ',';
     appendNumber(out, p.y);
   }
-  void moveTo(Vec2 p) const {
-    if (out.back() != '"') out += ' ';
-    out += "M ";
+  void moveTo(Vec2 p) {
+    out += first ? "M " : " M ";
+    first = false;
     point(p);
   }
   void lineTo(Vec2, Vec2 to) const {
@@ -148,7 +149,7 @@ void appendShape(std::string& out, const FilledShape& shape, const LineStyle& st
   if (!detail::hasPath(shape)) return;
   out += "    <path fill=\"" + hexColor(shape.color.empty() ? style.color : shape.color) + "\" fill-opacity=\"" +
          number(style.opacity * shape.opacity) + "\" fill-rule=\"nonzero\" stroke=\"none\" d=\"";
-  const SvgPathSink sink{out};
+  SvgPathSink sink{out};
   detail::traceContours(shape.contours, sink);
   out += "\"/>\n";
 }

@@ -177,7 +177,7 @@ TEST_F(Cli, BadFlagValuesAreUsageErrors) {
     SCOPED_TRACE(flags);
     expectOneLineError(run(std::string("m.obj -o a.svg ") + flags), 2, {name});
   }
-  expectOneLineError(run("m.obj -o a.pdf"), 2, {"a.pdf"});
+  expectOneLineError(run("m.obj -o a.eps"), 2, {"a.eps"});
   expectOneLineError(run("m.obj"), 2, {"-o"});
   // A bad flag is reported as such even when the input is broken too.
   expectOneLineError(run("missing.obj -o a.svg --size 0x0"), 2, {"--size"});

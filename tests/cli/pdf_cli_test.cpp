@@ -2,26 +2,13 @@
 // usage errors (exit 2) that name the flag and write nothing.
 #include <gtest/gtest.h>
 
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli_fixture.h"
+#include "output/output_support.h"
 
-namespace {
-
-std::vector<double> mediaBox(const std::string& pdf) {
-  const std::size_t key = pdf.find("/MediaBox");
-  if (key == std::string::npos) return {};
-  const std::size_t open = pdf.find('[', key), close = pdf.find(']', key);
-  std::istringstream in(pdf.substr(open + 1, close - open - 1));
-  in.imbue(std::locale::classic());
-  std::vector<double> values;
-  for (double v; in >> v;) values.push_back(v);
-  return values;
-}
-
-}  // namespace
+using photic::testing::mediaBox;
 
 // Its own suite: a fixture class of one name must not span test files.
 class PdfCli : public Cli {};

@@ -14,11 +14,7 @@
 #include "photic/output/writers.h"
 
 using namespace photic;
-using photic::testing::circleContour;
-using photic::testing::countOf;
-using photic::testing::embeddedPngs;
-using photic::testing::Pixel;
-using photic::testing::pixelAt;
+using namespace photic::testing;
 
 namespace {
 

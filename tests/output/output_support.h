@@ -1,14 +1,22 @@
-// What the output tests share: pixel access, counting in documents, the PNGs
-// embedded in an SVG, closed Bézier contours with their exact areas, and a
-// 2 × 2 box downsampling.
+// What the output tests (and the CLI's PDF tests) share: pixel access,
+// counting in documents, the PNGs embedded in an SVG, a PDF's MediaBox, the
+// missing-folder check every writer passes, closed Bézier contours with
+// their exact areas, and a 2 × 2 box downsampling.
 #pragma once
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
+#include <locale>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "photic/core/error.h"
 #include "photic/output/Drawing.h"
+#include "support/temp_dir.h"
 
 namespace photic::testing {
 
@@ -59,6 +67,33 @@ inline std::vector<std::vector<std::uint8_t>> embeddedPngs(const std::string& sv
     pos = end;
   }
   return pngs;
+}
+
+// The numbers of a PDF's first /MediaBox [ x0 y0 x1 y1 ] (the page
+// dictionary is not compressed); empty when absent.
+inline std::vector<double> mediaBox(const std::string& pdf) {
+  const std::size_t key = pdf.find("/MediaBox");
+  if (key == std::string::npos) return {};
+  const std::size_t open = pdf.find('[', key), close = pdf.find(']', key);
+  std::istringstream in(pdf.substr(open + 1, close - open - 1));
+  in.imbue(std::locale::classic());
+  std::vector<double> values;
+  for (double v; in >> v;) values.push_back(v);
+  return values;
+}
+
+// write(target) for a target in a folder of dir that does not exist throws
+// InputError naming the target and leaves dir empty.
+template <class Write>
+void expectMissingFolderFails(const TempDir& dir, const std::string& fileName, Write write) {
+  const std::string target = (dir.path / "missing" / fileName).string();
+  try {
+    write(target);
+    ADD_FAILURE() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(target), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(dir.entries().empty());
 }
 
 // A circle of radius r round c as four quarter arcs (control distance

@@ -22,6 +22,7 @@ namespace fs = std::filesystem;
 using namespace photic;
 using photic::testing::circleContour;
 using photic::testing::countOf;
+using photic::testing::mediaBox;
 using photic::testing::readFile;
 
 namespace {
@@ -51,18 +52,6 @@ Drawing vectorDrawing(int width, int height) {
   strokes.shapes.push_back(ring);
   d.layers = {lines, strokes};
   return d;
-}
-
-// The numbers of the page's /MediaBox [ x0 y0 x1 y1 ]; empty when absent.
-std::vector<double> mediaBox(const std::string& pdf) {
-  const std::size_t key = pdf.find("/MediaBox");
-  if (key == std::string::npos) return {};
-  const std::size_t open = pdf.find('[', key), close = pdf.find(']', key);
-  std::istringstream in(pdf.substr(open + 1, close - open - 1));
-  in.imbue(std::locale::classic());
-  std::vector<double> values;
-  for (double v; in >> v;) values.push_back(v);
-  return values;
 }
 
 RasterImage opaqueImage(int w, int h) {
@@ -145,14 +134,9 @@ TEST(Pdf, BadResolutionOrDrawingThrowsParameterError) {
 
 TEST(Pdf, MissingFolderThrowsAndLeavesNoFile) {
   TempDir dir;
-  const std::string target = (dir.path / "missing" / "out.pdf").string();
-  try {
+  photic::testing::expectMissingFolderFails(dir, "out.pdf", [](const std::string& target) {
     writePdf(vectorDrawing(64, 64), target, 300, Background::White);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(target), std::string::npos) << e.what();
-  }
-  EXPECT_TRUE(dir.entries().empty());
+  });
 }
 
 TEST(Pdf, FailedWriteLeavesTheTargetAndNoPartialFile) {

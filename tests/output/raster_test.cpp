@@ -204,15 +204,8 @@ TEST(Raster, RejectsAbsurdSizes) {
 
 TEST(Png, MissingFolderThrowsNamingThePath) {
   TempDir dir;
-  const std::string target = (dir.path / "nowhere" / "out.png").string();
   const RasterImage img = rasterize(oneLine(8, {{1, 1}, {7, 7}}), Background::White);
-  try {
-    writePng(img, target);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(target), std::string::npos) << e.what();
-  }
-  EXPECT_TRUE(dir.entries().empty());
+  photic::testing::expectMissingFolderFails(dir, "out.png", [&](const std::string& target) { writePng(img, target); });
 }
 
 TEST(Png, ExistingTargetSurvivesAFailedWrite) {

@@ -24,11 +24,7 @@
 
 namespace fs = std::filesystem;
 using namespace photic;
-using photic::testing::circleContour;
-using photic::testing::contourArea;
-using photic::testing::countOf;
-using photic::testing::inkCoverage;
-using photic::testing::pixelAt;
+using namespace photic::testing;
 
 namespace {
 
@@ -127,10 +123,10 @@ TEST(Shapes, SvgHasOnePathPerShapeThatReadsBackToItsBeziers) {
   }
 
   if (std::system("command -v xmllint >/dev/null 2>&1") != 0) GTEST_SKIP() << "xmllint not installed";
-  photic::testing::TempDir dir("photic-shapes-test");
+  TempDir dir("photic-shapes-test");
   const fs::path file = dir.path / "shapes.svg";
   writeSvg(d, file.string());
-  EXPECT_EQ(std::system(("xmllint --noout " + photic::testing::quote(file.string())).c_str()), 0);
+  EXPECT_EQ(std::system(("xmllint --noout " + quote(file.string())).c_str()), 0);
 }
 
 TEST(Shapes, SvgJoinsGapsWithLinesAndLeavesEmptyShapesOut) {
@@ -233,7 +229,7 @@ TEST(Shapes, ResolutionIndependent) {
   for (Polyline2D& l : large.layers[0].polylines)
     for (Vec2& p : l.points) p = p * 2.0;
   const RasterImage a = rasterize(small, Background::White);
-  const RasterImage b = photic::testing::downsample2(rasterize(large, Background::White));
+  const RasterImage b = downsample2(rasterize(large, Background::White));
   ASSERT_EQ(a.rgba.size(), b.rgba.size());
   // Cairo's coverage is exact horizontally and sampled on a few sub-rows
   // vertically, so a near-horizontal edge pixel may differ by a fraction of
@@ -250,7 +246,7 @@ TEST(Shapes, ResolutionIndependent) {
   EXPECT_LE(worst, 32);
   EXPECT_LT(over8, static_cast<int>(a.rgba.size() / 200));  // 0.5 % of the values
   EXPECT_LT(sum / a.rgba.size(), 0.1);
-  EXPECT_NEAR(photic::testing::inkCoverage(b), photic::testing::inkCoverage(a), 1e-3 * photic::testing::inkCoverage(a));
+  EXPECT_NEAR(inkCoverage(b), inkCoverage(a), 1e-3 * inkCoverage(a));
 }
 
 TEST(Shapes, HugeControlPointsStillFillTheVisiblePart) {

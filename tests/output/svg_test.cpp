@@ -220,14 +220,8 @@ TEST(Svg, ScalesExactlyWithTheDrawingSize) {
 
 TEST(Svg, MissingFolderThrowsAndLeavesNoFiles) {
   TempDir dir;
-  const std::string target = (dir.path / "missing" / "out.svg").string();
-  try {
-    writeSvg(sampleDrawing(), target);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(target), std::string::npos) << e.what();
-  }
-  EXPECT_TRUE(dir.entries().empty());
+  photic::testing::expectMissingFolderFails(dir, "out.svg",
+                                            [](const std::string& target) { writeSvg(sampleDrawing(), target); });
 }
 
 TEST(Svg, ExistingTargetSurvivesAFailedWrite) {

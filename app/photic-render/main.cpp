@@ -313,8 +313,18 @@ int run(int argc, char** argv) {
   }
   if (f.compare && !f.stats.empty()) throw UsageError("--stats: not available with --compare");
   const double dpi = app.count("--dpi") ? pdfDpi(f.dpi) : kDefaultPdfDpi;
-  if (app.count("--dpi") && std::find(formats.begin(), formats.end(), Format::Pdf) == formats.end())
-    warn("--dpi sets the page size of .pdf outputs only; no -o names a .pdf");
+  const bool pdf = std::find(formats.begin(), formats.end(), Format::Pdf) != formats.end();
+  if (app.count("--dpi") && !pdf) warn("--dpi sets the page size of .pdf outputs only; no -o names a .pdf");
+  // The page must be one PDF readers open: checked with the flags' size
+  // before reading the input, and again with a scene file's.
+  const auto checkPdfPage = [&](const Scene& s) {
+    if (!pdf) return;
+    try {
+      validatePdfPage(s.output.width, s.output.height, dpi);
+    } catch (const ParameterError& e) {
+      throw UsageError(std::string("--dpi: ") + e.what());
+    }
+  };
 
   // Flags are checked against a scratch scene first, so a bad flag is a usage
   // error (2) whatever state the input file is in.
@@ -325,6 +335,7 @@ int run(int argc, char** argv) {
     // that combination is checked again once the file is read.
     if (app.count("--target") || app.count("--up")) scratch.camera.view = LookAtView{};
     applyFlags(f, app, scratch);
+    checkPdfPage(scratch);
   }
 
   std::unique_ptr<tbb::global_control> threads;
@@ -342,6 +353,7 @@ int run(int argc, char** argv) {
     scene.mesh.path = f.input;
   }
   applyFlags(f, app, scene);
+  checkPdfPage(scene);
   const bool autoTarget = app.count("--eye") > 0 && app.count("--target") == 0;
   if (!autoTarget) {
     try {

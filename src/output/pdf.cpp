@@ -19,17 +19,25 @@ cairo_status_t appendBytes(void* closure, const unsigned char* data, unsigned in
 }
 }  // namespace
 
-std::string pdfDocument(const Drawing& drawing, double dpi, Background background) {
-  validateDrawing(drawing);
+void validatePdfPage(int width, int height, double dpi) {
   if (!(std::isfinite(dpi) && dpi > 0))
     throw ParameterError("PDF resolution " + detail::numberText(dpi) + " dpi: must be a finite number > 0");
+  const double pageWidth = width * 72.0 / dpi, pageHeight = height * 72.0 / dpi;
+  const auto fits = [](double side) { return side >= kPdfMinPageSide && side <= kPdfMaxPageSide; };
+  if (!fits(pageWidth) || !fits(pageHeight))
+    throw ParameterError("PDF page of " + std::to_string(width) + "x" + std::to_string(height) + " px at " +
+                         detail::numberText(dpi) + " dpi would be " + detail::numberText(pageWidth) + "x" +
+                         detail::numberText(pageHeight) + " points; each side must be " +
+                         detail::numberText(kPdfMinPageSide) + ".." + detail::numberText(kPdfMaxPageSide) +
+                         " points (1/24 in to 200 in), the page sizes PDF readers accept");
+}
+
+std::string pdfDocument(const Drawing& drawing, double dpi, Background background) {
+  validateDrawing(drawing);
+  validatePdfPage(drawing.width, drawing.height, dpi);
   // Points are 1/72 in: a pixel is 72 / dpi points.
   const double scale = 72.0 / dpi;
   const double pageWidth = drawing.width * scale, pageHeight = drawing.height * scale;
-  if (!(std::isfinite(pageWidth) && std::isfinite(pageHeight) && pageWidth > 0 && pageHeight > 0))
-    throw ParameterError("PDF resolution " + detail::numberText(dpi) + " dpi: the " + std::to_string(drawing.width) +
-                         "x" + std::to_string(drawing.height) + " px page would be " +
-                         detail::numberText(pageWidth) + "x" + detail::numberText(pageHeight) + " points");
 
   // Declared before the surface: destroying an unfinished surface (when the
   // painter throws) still writes into it.

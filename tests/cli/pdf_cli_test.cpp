@@ -37,6 +37,8 @@ TEST_F(PdfCli, BadDpiIsAUsageErrorNamingTheFlag) {
     SCOPED_TRACE(value);
     expectOneLineError(run(quote(asset("bunny.obj")) + " -o x.pdf --dpi " + quote(value)), 2, {"--dpi"});
   }
+  // A page larger than PDF readers open: 32768 px at 96 dpi is 341 in.
+  expectOneLineError(run(quote(asset("bunny.obj")) + " --size 32768x32768 -o x.pdf"), 2, {"--dpi", "14400"});
   EXPECT_EQ(listing(), std::vector<std::string>{});
 }
 

@@ -185,29 +185,21 @@ TEST(Paper, ReplacesTheBackgroundInThePngAndLiesBelowEverythingInTheSvg) {
 }
 
 TEST(Media, BadImagesAreRejectedNamingWhere) {
-  const auto message = [](const Drawing& d) {
-    try {
-      validateDrawing(d);
-    } catch (const ParameterError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
   RasterImage shortMedia = uniform(8, 8, 0, 0, 0, 255);
   shortMedia.rgba.pop_back();
   Drawing d = inkLayer(std::make_shared<const RasterImage>(shortMedia));
-  EXPECT_EQ(message(d), "layer 'ink': media of 8x8 pixels holds 255 bytes instead of 4 per pixel");
+  EXPECT_EQ(validationMessage(d), "layer 'ink': media of 8x8 pixels holds 255 bytes instead of 4 per pixel");
   EXPECT_THROW(rasterize(d, Background::White), ParameterError);
   d.layers[0].media = std::make_shared<const RasterImage>(RasterImage{});
-  EXPECT_EQ(message(d), "layer 'ink': media size 0x0: width and height must be at least 1");
+  EXPECT_EQ(validationMessage(d), "layer 'ink': media size 0x0: width and height must be at least 1");
 
   d = inkLayer(nullptr);
   RasterImage paper = uniform(4, 4, 9, 9, 9, 255);
   paper.rgba[(2 * 4 + 3) * 4 + 3] = 254;
   d.paper = std::make_shared<const RasterImage>(paper);
-  EXPECT_EQ(message(d), "paper pixel (3, 2) has alpha 254: the paper must be opaque (alpha 255)");
+  EXPECT_EQ(validationMessage(d), "paper pixel (3, 2) has alpha 254: the paper must be opaque (alpha 255)");
   EXPECT_THROW(svgDocument(d), ParameterError);
   paper.rgba.resize(12);
   d.paper = std::make_shared<const RasterImage>(paper);
-  EXPECT_EQ(message(d), "paper of 4x4 pixels holds 12 bytes instead of 4 per pixel");
+  EXPECT_EQ(validationMessage(d), "paper of 4x4 pixels holds 12 bytes instead of 4 per pixel");
 }

@@ -69,6 +69,16 @@ inline std::vector<std::vector<std::uint8_t>> embeddedPngs(const std::string& sv
   return pngs;
 }
 
+// validateDrawing's message, empty when the drawing is valid.
+inline std::string validationMessage(const Drawing& drawing) {
+  try {
+    validateDrawing(drawing);
+  } catch (const ParameterError& e) {
+    return e.what();
+  }
+  return {};
+}
+
 // The numbers of a PDF's first /MediaBox [ x0 y0 x1 y1 ] (the page
 // dictionary is not compressed); empty when absent.
 inline std::vector<double> mediaBox(const std::string& pdf) {

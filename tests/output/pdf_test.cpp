@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "output_support.h"
@@ -47,7 +48,8 @@ Drawing vectorDrawing(int width, int height) {
   DrawingLayer strokes;
   strokes.name = "strokes";
   FilledShape ring;
-  ring.contours = {circleContour({width / 2.0, height / 2.0}, 30), circleContour({width / 2.0, height / 2.0}, 12, false)};
+  const Vec2 centre{width / 2.0, height / 2.0};
+  ring.contours = {circleContour(centre, 30), circleContour(centre, 12, false)};
   ring.opacity = 0.6;
   strokes.shapes.push_back(ring);
   d.layers = {lines, strokes};
@@ -59,7 +61,8 @@ RasterImage opaqueImage(int w, int h) {
   img.width = w;
   img.height = h;
   for (int i = 0; i < w * h; ++i)
-    img.rgba.insert(img.rgba.end(), {static_cast<std::uint8_t>(i % 256), 90, static_cast<std::uint8_t>(i / 7 % 256), 255});
+    img.rgba.insert(img.rgba.end(),
+                    {static_cast<std::uint8_t>(i % 256), 90, static_cast<std::uint8_t>(i / 7 % 256), 255});
   return img;
 }
 
@@ -70,7 +73,7 @@ TEST(Pdf, PageIsTheDrawingAtItsPrintSize) {
     int width, height;
     double dpi;
   };
-  for (const Case c : {Case{2048, 2048, 300}, {1024, 768, 96}, {640, 480, 72}, {333, 1000, 7}, {1, 1, 600}}) {
+  for (const Case c : {Case{2048, 2048, 300}, {1024, 768, 96}, {640, 480, 72}, {333, 1000, 7}, {64, 48, 600}}) {
     const std::string pdf = pdfDocument(vectorDrawing(c.width, c.height), c.dpi, Background::White);
     EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
     EXPECT_EQ(countOf(pdf, "/Type /Page\n") + countOf(pdf, "/Type /Page "), 1u);
@@ -117,7 +120,7 @@ TEST(Pdf, LinesAndShapesAreVectorOnlyPicturesAreImages) {
 
 TEST(Pdf, BadResolutionOrDrawingThrowsParameterError) {
   const Drawing d = vectorDrawing(64, 64);
-  for (const double dpi : {0.0, -300.0, std::nan(""), HUGE_VAL, 1e-320}) {
+  for (const double dpi : {0.0, -300.0, std::nan(""), HUGE_VAL, 1e-320, 1e300, 1e-300}) {
     try {
       pdfDocument(d, dpi, Background::White);
       ADD_FAILURE() << "dpi " << dpi << " accepted";
@@ -130,6 +133,30 @@ TEST(Pdf, BadResolutionOrDrawingThrowsParameterError) {
   Drawing bad = d;
   bad.layers[0].style.color = "#12";
   EXPECT_THROW(pdfDocument(bad, 96, Background::White), ParameterError);
+}
+
+TEST(Pdf, PageSidesStayWithinWhatReadersAccept) {
+  // 3 .. 14400 points a side: at 96 dpi (0.75 pt a pixel) 4 .. 19200 px.
+  Drawing d;
+  for (const auto [side, dpi, ok] : {std::tuple{4, 96.0, true}, {3, 96.0, false}, {19200, 96.0, true},
+                                     {19201, 96.0, false}, {32768, 96.0, false}, {32768, 164.0, true}}) {
+    d.width = side;
+    d.height = 100;
+    if (ok) {
+      EXPECT_NO_THROW(validatePdfPage(side, 100, dpi)) << side << " at " << dpi;
+      EXPECT_NEAR(mediaBox(pdfDocument(d, dpi, Background::Transparent))[2], side * 72 / dpi, 1e-6);
+    } else {
+      EXPECT_THROW(validatePdfPage(side, 100, dpi), ParameterError) << side << " at " << dpi;
+      EXPECT_THROW(pdfDocument(d, dpi, Background::Transparent), ParameterError) << side << " at " << dpi;
+    }
+  }
+  try {
+    validatePdfPage(32768, 32768, 96);
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "PDF page of 32768x32768 px at 96 dpi would be 24576x24576 points; each side must be 3..14400 points "
+              "(1/24 in to 200 in), the page sizes PDF readers accept");
+  }
 }
 
 TEST(Pdf, MissingFolderThrowsAndLeavesNoFile) {

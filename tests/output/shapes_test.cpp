@@ -271,18 +271,10 @@ TEST(Shapes, HugeControlPointsStillFillTheVisiblePart) {
 }
 
 TEST(Shapes, BadShapesAreRejectedNamingLayerAndShape) {
-  const auto message = [](const Drawing& d) {
-    try {
-      validateDrawing(d);
-    } catch (const ParameterError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
   Drawing d = withShapes(32, {shapeOf({circleContour({16, 16}, 8)}), shapeOf({circleContour({16, 16}, 4)})});
-  EXPECT_EQ(message(d), "");
+  EXPECT_EQ(validationMessage(d), "");
   d.layers[0].shapes[1].contours[0][2].p1.y = std::nan("");
-  EXPECT_EQ(message(d), "layer 'strokes': shape 1 contour 0 has a non-finite control point");
+  EXPECT_EQ(validationMessage(d), "layer 'strokes': shape 1 contour 0 has a non-finite control point");
   EXPECT_THROW(svgDocument(d), ParameterError);
   EXPECT_THROW(rasterize(d, Background::White), ParameterError);
   d.layers[0].shapes[1].contours[0][2].p1.y = INFINITY;
@@ -290,11 +282,11 @@ TEST(Shapes, BadShapesAreRejectedNamingLayerAndShape) {
   d.layers[0].shapes[1].contours[0][2].p1.y = 3;
   for (const double opacity : {-0.1, 1.01, std::nan("")}) {
     d.layers[0].shapes[0].opacity = opacity;
-    EXPECT_EQ(message(d), "layer 'strokes': shape 0 opacity must be in [0, 1]") << opacity;
+    EXPECT_EQ(validationMessage(d), "layer 'strokes': shape 0 opacity must be in [0, 1]") << opacity;
   }
   d.layers[0].shapes[0].opacity = 1;
   d.layers[0].shapes[0].color = "blue";
-  const std::string colour = message(d);
+  const std::string colour = validationMessage(d);
   EXPECT_EQ(colour.rfind("layer 'strokes': shape 0: colour 'blue'", 0), 0u) << colour;
   EXPECT_EQ(colour.find('\n'), std::string::npos);
 }

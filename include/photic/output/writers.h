@@ -39,10 +39,17 @@ void writePng(const Drawing& drawing, const std::string& path, Background backgr
 // underlay, media). Background::White paints a white page; Transparent
 // leaves the page empty (viewers show it white). No creation date is
 // written, so the same drawing always gives the same bytes (with one cairo
-// version). Throws ParameterError for a bad drawing, or a dpi that is not a
-// finite number > 0 or gives a page side that is not finite and > 0.
+// version). Throws ParameterError for a bad drawing or page (validatePdfPage).
 std::string pdfDocument(const Drawing& drawing, double dpi, Background background);
 void writePdf(const Drawing& drawing, const std::string& path, double dpi, Background background);
+// The page sizes PDF readers accept (ISO 32000-1 Annex C, without UserUnit,
+// which cairo 1.16 does not write): each side 3 .. 14400 points.
+constexpr double kPdfMinPageSide = 3, kPdfMaxPageSide = 14400;
+// Throws ParameterError (one line) unless dpi is a finite number > 0 and the
+// width × height px page at dpi, width · 72 / dpi by height · 72 / dpi
+// points, has both sides in [kPdfMinPageSide, kPdfMaxPageSide]; e.g. a
+// 32768 px side needs at least 164 dpi.
+void validatePdfPage(int width, int height, double dpi);
 // The resolution photic-render's PDFs get without --dpi: CSS pixels (96 per
 // inch), the unit of the SVG's width and height, so both vector files of a
 // drawing open at the same physical size.

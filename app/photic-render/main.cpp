@@ -26,6 +26,9 @@
 #include "photic/scene/scene_io.h"
 #include "parse.h"
 #include "stroke_flags.h"
+#include "style_flags.h"
+#include "photic/photo/photograph.h"
+#include "photic/scene/photo_drawing.h"
 
 namespace fs = std::filesystem;
 using namespace photic;
@@ -75,6 +78,8 @@ struct Flags {
   bool hidden = false, rejectNonManifold = false, noWeld = false, compare = false;
   int threads = 0;
   StrokeFlags strokes;
+  StyleFlags style;
+  std::string fromImage, edgeBlur, edgeThresholds, minChain;
 };
 
 StrengthThreshold strengthThreshold(const std::string& text, const std::string& flag) {
@@ -223,6 +228,7 @@ void applyFlags(const Flags& f, CLI::App& app, Scene& scene) {
   if (f.rejectNonManifold) scene.mesh.rejectNonManifold = true;
   if (f.noWeld) scene.mesh.weldVertices = false;
   applyStrokeFlags(f.strokes, given, scene.strokes);
+  applyStyleFlags(f.style, given, scene.style);
 }
 
 // Fails before any rendering when an output cannot be written at all.
@@ -234,13 +240,73 @@ void checkOutputFolder(const std::string& path) {
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory");
 }
 
+enum class Format { Svg, Png, Pdf };
+
 void warn(const std::string& message) { std::cerr << kProgram << ": warning: " << oneLine(message) << "\n"; }
+
+// Every -o, then --save-scene and --stats: each written atomically.
+void writeOutputs(const Flags& f, const std::vector<Format>& formats, double dpi, const Scene& scene,
+                  RenderResult& result) {
+  for (std::size_t i = 0; i < f.outputs.size(); ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    if (formats[i] == Format::Svg) writeSvg(result.drawing, f.outputs[i]);
+    else if (formats[i] == Format::Pdf) writePdf(result.drawing, f.outputs[i], dpi, scene.output.background);
+    else writePng(result.drawing, f.outputs[i], scene.output.background);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    result.addTiming(formats[i] == Format::Svg ? "svg" : formats[i] == Format::Pdf ? "pdf" : "png", ms);
+    std::cout << "wrote " << f.outputs[i] << "\n";
+  }
+  if (!f.saveScene.empty()) {
+    saveScene(scene, f.saveScene);
+    std::cout << "wrote " << f.saveScene << "\n";
+  }
+  if (!f.stats.empty()) {
+    writeStats(result, f.stats);
+    std::cout << "wrote " << f.stats << "\n";
+  }
+}
+
+// --from-image: a photograph's edges as DBSC strokes in a medium
+// (photo_drawing.h); the scene (INPUT, if given) supplies strokes and style.
+EdgeParameters edgeParameters(const Flags& f, CLI::App& app) {
+  EdgeParameters e;
+  if (app.count("--edge-blur")) e.blurSigma = within(f.edgeBlur, "--edge-blur", 0, 100);
+  if (app.count("--edge-thresholds")) {
+    const auto v = numbers(f.edgeThresholds, "--edge-thresholds", 2, 2, "LOW,HIGH");
+    checked("--edge-thresholds", 0, v[0] >= 0 && v[0] <= v[1] && v[1] <= 10,
+            ("0 <= LOW <= HIGH <= 10 (got " + f.edgeThresholds + ")").c_str());
+    e.lowThreshold = v[0], e.highThreshold = v[1];
+  }
+  if (app.count("--min-chain")) e.minChainPixels = wholeNumber(f.minChain, "--min-chain", 1, 100000);
+  return e;
+}
+
+int drawFromImage(const Flags& f, CLI::App& app, const std::vector<Format>& formats, double dpi) {
+  const EdgeParameters edges = edgeParameters(f, app);
+  const RasterImage photo = readPhotograph(f.fromImage);
+  Scene scene;
+  if (!f.input.empty()) scene = loadScene(f.input);
+  if (!scene.style.enabled && !app.count("--medium")) scene.style.medium = Medium::Pencil;
+  scene.style.enabled = true;
+  if (!app.count("--size")) scene.output.width = photo.width, scene.output.height = photo.height;
+  applyFlags(f, app, scene);
+  try {
+    validateScene(scene);
+  } catch (const ParameterError& e) {
+    throw UsageError(e.what());
+  }
+  RenderResult result = drawPhotograph(photo, scene, edges);
+  if (result.style && result.style->bodies == 0)
+    warn(f.fromImage + ": no edges found; try lower --edge-thresholds or a smaller --edge-blur");
+  writeOutputs(f, formats, dpi, scene, result);
+  return 0;
+}
 
 int run(int argc, char** argv) {
   CLI::App app{"Draws Photic Extremum Lines and contours of a 3D mesh as SVG, PNG and PDF."};
   app.footer(lineTypeHelp() + kFooter);
   Flags f;
-  app.add_option("INPUT", f.input, "mesh (.obj .off .ply .stl .om) or scene (.json)")->required();
+  app.add_option("INPUT", f.input, "mesh (.obj .off .ply .stl .om) or scene (.json)");
   app.add_option("-o,--output", f.outputs, "output file, .svg, .png or .pdf (repeatable)")->required();
   app.add_option("--dpi", f.dpi, "pixels per inch of .pdf outputs: the page is the image size at this resolution "
                                  "(default 96)");
@@ -288,7 +354,22 @@ int run(int argc, char** argv) {
       ->group("Strokes");
   app.add_flag("--stroke-layers-per-type", f.strokes.layersPerType,
                "one SVG layer per level and source line type")->group("Strokes");
+  app.add_flag("--style", f.style.style,
+               "draw lines and strokes as disk B-spline bodies in a medium (docs/style.md)")->group("Style");
+  for (const StyleFlagInfo& info : styleFlagTable())
+    app.add_option(info.name, f.style.*(info.value), info.help)->group("Style");
+  app.add_flag("--no-paper", f.style.noPaper, "media: leave the paper out of the background")->group("Style");
+  app.add_flag("--media-in-svg", f.style.mediaInSvg, "media layers also as raster layers in the SVG")->group("Style");
   app.add_option("--save-scene", f.saveScene, "write the scene as rendered (JSON) to FILE");
+  app.add_option("--from-image", f.fromImage,
+                 "draw a photograph (PNG, JPEG, TIFF ...) instead of a mesh: its edges as DBSC strokes, in pencil "
+                 "unless --medium says otherwise (INPUT, if given, is a scene .json whose strokes and style apply)")
+      ->group("Photographs");
+  app.add_option("--edge-blur", f.edgeBlur, "Gaussian blur before Canny, px at 1024 (default 2)")->group("Photographs");
+  app.add_option("--edge-thresholds", f.edgeThresholds,
+                 "Canny hysteresis LOW,HIGH of the gradient (default: automatic from the image)")->group("Photographs");
+  app.add_option("--min-chain", f.minChain, "edge chains shorter than this many pixels are dropped (default 32)")
+      ->group("Photographs");
 
   try {
     app.parse(argc, argv);
@@ -300,7 +381,13 @@ int run(int argc, char** argv) {
     throw UsageError(e.what());
   }
 
-  enum class Format { Svg, Png, Pdf };
+  const bool fromImage = app.count("--from-image") > 0;
+  if (f.input.empty() && !fromImage) throw UsageError("INPUT is required (a mesh or a scene .json), or --from-image");
+  if (fromImage && !f.input.empty() && lower(fs::path(f.input).extension().string()) != ".json")
+    throw UsageError("--from-image: INPUT must be a scene .json (its strokes and style apply), got " + f.input);
+  if (!fromImage)
+    for (const char* flag : {"--edge-blur", "--edge-thresholds", "--min-chain"})
+      if (app.count(flag)) throw UsageError(std::string(flag) + ": needs --from-image");
   std::vector<Format> formats;
   for (const auto& out : f.outputs) {
     const std::string ext = lower(fs::path(out).extension().string());
@@ -331,6 +418,7 @@ int run(int argc, char** argv) {
   {
     Scene scratch;
     scratch.mesh.path = f.input;
+    scratch.style.enabled = fromImage;  // --from-image draws in a style
     // A scene file may hold the look_at camera that --target alone adjusts;
     // that combination is checked again once the file is read.
     if (app.count("--target") || app.count("--up")) scratch.camera.view = LookAtView{};
@@ -345,6 +433,8 @@ int run(int argc, char** argv) {
   for (const auto& out : f.outputs) checkOutputFolder(out);
   if (!f.stats.empty()) checkOutputFolder(f.stats);
   if (!f.saveScene.empty()) checkOutputFolder(f.saveScene);
+
+  if (fromImage) return drawFromImage(f, app, formats, dpi);
 
   Scene scene;
   if (lower(fs::path(f.input).extension().string()) == ".json") {
@@ -424,23 +514,7 @@ int run(int argc, char** argv) {
   // The drawing was made as asked (exit 0), but a blank page must not pass in
   // silence: one line saying why and what to try.
   if (const auto hint = emptyDrawingHint(scene, result, session.mesh())) warn(*hint);
-  for (std::size_t i = 0; i < f.outputs.size(); ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    if (formats[i] == Format::Svg) writeSvg(result.drawing, f.outputs[i]);
-    else if (formats[i] == Format::Pdf) writePdf(result.drawing, f.outputs[i], dpi, scene.output.background);
-    else writePng(result.drawing, f.outputs[i], scene.output.background);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    result.addTiming(formats[i] == Format::Svg ? "svg" : formats[i] == Format::Pdf ? "pdf" : "png", ms);
-    std::cout << "wrote " << f.outputs[i] << "\n";
-  }
-  if (!f.saveScene.empty()) {
-    saveScene(scene, f.saveScene);
-    std::cout << "wrote " << f.saveScene << "\n";
-  }
-  if (!f.stats.empty()) {
-    writeStats(result, f.stats);
-    std::cout << "wrote " << f.stats << "\n";
-  }
+  writeOutputs(f, formats, dpi, scene, result);
   return 0;
 }
 

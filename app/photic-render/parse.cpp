@@ -179,4 +179,27 @@ std::pair<LineType, std::string> typedValue(const std::string& text, const std::
   }
 }
 
+double positive(const std::string& text, const char* flag) {
+  const double v = number(text, flag);
+  return checked(flag, v, v > 0, ("a number > 0 (got " + text + ")").c_str());
+}
+
+double nonNegative(const std::string& text, const char* flag) {
+  const double v = number(text, flag);
+  return checked(flag, v, v >= 0, ("a number >= 0 (got " + text + ")").c_str());
+}
+
+double within(const std::string& text, const char* flag, double least, double most) {
+  const double v = number(text, flag);
+  std::ostringstream range;
+  range << "a number in " << least << ".." << most << " (got " << text << ")";
+  return checked(flag, v, v >= least && v <= most, range.str().c_str());
+}
+
+int wholeNumber(const std::string& text, const char* flag, int least, int most) {
+  const double v = number(text, flag);
+  const std::string range = "a whole number in " + std::to_string(least) + ".." + std::to_string(most) + " (got " + text + ")";
+  return checked(flag, int(v), v == std::floor(v) && v >= least && v <= most, range.c_str());
+}
+
 }  // namespace photic::cli

@@ -36,4 +36,25 @@ OptimizeLightSpec parseOptimizeLight(const std::string& spec);
 // TYPE=VALUE as --trim and --threshold take it; TYPE a scene line-type name.
 std::pair<LineType, std::string> typedValue(const std::string& text, const std::string& flag);
 
+// Checked values of flags: each throws UsageError naming the flag.
+template <class T>
+T checked(const std::string& flag, T value, bool ok, const char* expected) {
+  if (!ok) throw UsageError(flag + ": expected " + expected);
+  return value;
+}
+double positive(const std::string& text, const char* flag);
+double nonNegative(const std::string& text, const char* flag);
+// A number in [least, most].
+double within(const std::string& text, const char* flag, double least, double most);
+int wholeNumber(const std::string& text, const char* flag, int least, int most);
+// A name through a parser that throws ParameterError listing the names.
+template <class Parse>
+auto named(const std::string& text, const char* flag, Parse parse) {
+  try {
+    return parse(text);
+  } catch (const std::exception& e) {
+    throw UsageError(std::string(flag) + ": " + e.what());
+  }
+}
+
 }  // namespace photic::cli

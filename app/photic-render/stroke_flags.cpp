@@ -31,40 +31,6 @@ const std::vector<StrokeFlagInfo>& strokeFlagTable() {
   return table;
 }
 
-namespace {
-
-template <class T>
-T checked(const std::string& flag, T value, bool ok, const char* expected) {
-  if (!ok) throw UsageError(flag + ": expected " + expected);
-  return value;
-}
-
-double positive(const std::string& text, const char* flag) {
-  const double v = number(text, flag);
-  return checked(flag, v, v > 0, ("a number > 0 (got " + text + ")").c_str());
-}
-
-double nonNegative(const std::string& text, const char* flag) {
-  const double v = number(text, flag);
-  return checked(flag, v, v >= 0, ("a number >= 0 (got " + text + ")").c_str());
-}
-
-int wholeNumber(const std::string& text, const char* flag, int least, int most) {
-  const double v = number(text, flag);
-  const std::string range = "a whole number in " + std::to_string(least) + ".." + std::to_string(most) + " (got " + text + ")";
-  return checked(flag, int(v), v == std::floor(v) && v >= least && v <= most, range.c_str());
-}
-
-template <class Parse>
-auto named(const std::string& text, const char* flag, Parse parse) {
-  try {
-    return parse(text);
-  } catch (const std::exception& e) {
-    throw UsageError(std::string(flag) + ": " + e.what());
-  }
-}
-
-}  // namespace
 
 void applyStrokeFlags(const StrokeFlags& f, const std::function<bool(const char*)>& given, SceneStrokes& strokes) {
   StrokeParameters& p = strokes.parameters;

@@ -103,8 +103,10 @@ Scene viewportScene(const Scene& scene, Viewport viewport) {
   s.output.width = std::max(1, viewport.width);
   s.output.height = std::max(1, viewport.height);
   s.shading.enabled = false;  // the viewport shades with OpenGL (viewport.cpp)
-  // Strokes come from a worker after the lines are shown (strokes_job.h).
+  // Strokes and style come from workers after the lines are shown
+  // (strokes_job.h, style_job.h).
   s.strokes.parameters.enabled = false;
+  s.style.enabled = false;
   return s;
 }
 

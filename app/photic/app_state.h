@@ -32,6 +32,7 @@
 
 #include "light_tool.h"
 #include "strokes_job.h"
+#include "style_job.h"
 #include "line_overlay.h"
 #include "photic/scene/history.h"
 #include "photic/scene/picking.h"
@@ -56,7 +57,7 @@ struct ViewRender {
   double renderMs = 0;  // session.render() wall time
   std::optional<std::string> emptyHint;  // why the drawing is empty (scene/empty_drawing.h), once per render
   std::uint64_t serial = 0;  // counts the renders kept, so the viewport knows a new one came
-  bool composedWithStrokes = false;  // the drawing holds the strokes (updateStrokes)
+  bool composedWithStrokes = false;  // the drawing holds the strokes and style the scene asks for (updateStrokes)
 };
 
 // The open model: its scene's history, the session that renders it, its file.
@@ -98,8 +99,22 @@ struct ViewState {
     std::shared_ptr<const StrokeSet> set;
     std::optional<StrokesJob::Key> key, cancelled;
     StrokeStats stats;
-    std::uint64_t composedSerial = 0;
   } strokes;
+  // The bodies and media the view shows: for which key; a key whose run
+  // failed is not run again.
+  struct Style {
+    StyleResult result;
+    std::optional<StyleJob::Key> key, failed;
+  } style;
+  // What the drawing was last composed from (the render serial it made, and
+  // the workers' results in it), so each new result is composed once.
+  struct Composed {
+    std::uint64_t serial = 0;
+    std::shared_ptr<const StrokeSet> strokes;
+    std::shared_ptr<const StyledFrame> styled;
+    std::shared_ptr<const MediaLayers> media;
+    bool operator==(const Composed&) const = default;
+  } composed;
 };
 
 // The tools and what they work on: the brush selection and the selected
@@ -117,6 +132,7 @@ struct Tools {
   LightGoal newLightGoal = LightGoal::AddDetail;
   LightTool lightTool;  // the optimiser behind "Add light", on its worker thread
   StrokesJob strokes;   // the view's strokes stage, on its worker thread
+  StyleJob style;       // the view's style stage, on its worker thread
 };
 
 // What the commands report: banners for the window, and the counts the
@@ -204,13 +220,16 @@ bool addLightAtPixel(const Document& document, const ViewState& view, Tools& too
 // Returns true when a light was added.
 bool pollLightTool(AppState& state);
 
-// ---- strokes -----------------------------------------------------------------
-// Once a frame, after the view render: collects a finished strokes run, starts
-// one when the scene asks for strokes the view does not have yet (cancelling
-// one that is out of date), and composes the view's drawing with them.
+// ---- strokes and style ---------------------------------------------------------
+// Once a frame, after the view render: collects finished strokes and style
+// runs, starts one when the scene asks for strokes or a style the view does
+// not have yet (cancelling one that is out of date; the style waits for the
+// strokes it reads), and composes the view's drawing with them.
 void updateStrokes(AppState& state);
 // Edits of the strokes section (one undoable command each).
 void setStrokes(AppState& state, const SceneStrokes& strokes, const std::string& name, const std::string& mergeKey = {});
+// The style section replaced, one undoable command (the Style panel).
+void setStyle(AppState& state, const SceneStyle& style, const std::string& name, const std::string& mergeKey = {});
 
 // ---- messages and housekeeping ----------------------------------------------
 void reportError(Feedback& feedback, const std::string& text);

@@ -221,6 +221,7 @@ void drawSidePanel(Ui& ui, AppState& state, double x, double y, double width, do
   const std::pair<const char*, Section> sections[] = {{"Tools", tools},
                                                       {"Lines", drawLinesSection},
                                                       {"Strokes", drawStrokesSection},
+                                                      {"Style", drawStyleSection},
                                                       {"Lights", drawLightsSection},
                                                       {"Shading, geometry, export", drawSceneSection}};
   if (ui.scrollTo == "top") ImGui::SetScrollY(0);

@@ -84,8 +84,9 @@ void ScriptRunner::step(Ui& ui, AppState& state) {
   errorsBefore_ = feedback.errorCount;
   if (waitingStrokes_) {
     // Until the worker is idle and the view shows what it made (or it was cancelled).
-    const bool idle = !state.tools.strokes.running();
-    const bool wanted = state.document.open && state.document.scene().strokes.parameters.enabled;
+    const bool idle = !state.tools.strokes.running() && !state.tools.style.running();
+    const Scene& scene = state.document.scene();
+    const bool wanted = state.document.open && (scene.strokes.parameters.enabled || scene.style.enabled);
     if (idle && (!wanted || state.view.render.composedWithStrokes || state.view.strokes.cancelled))
       waitingStrokes_ = false;
     else if (++waitedFrames_ > 6000) fail("wait-strokes: no strokes after 6000 frames");
@@ -310,6 +311,33 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
       for (std::string k; std::getline(in, k, ',');) p.levels.push_back(integer(k));
     } else fail("unknown strokes setting '" + w[1] + "'");
     setStrokes(s, next, "Strokes (script)");
+  } else if (c == "style") {
+    // style on|off, or style medium|grade|width|pressure|paper VALUE, or
+    // style thickness|modifier NAME on|off: the Style panel's edits.
+    if (w.size() < 2 || w.size() > 4)
+      fail("usage: style on|off | style medium|grade|width|pressure|paper VALUE | style thickness|modifier NAME on|off");
+    SceneStyle next = document.scene().style;
+    if (w.size() == 2) next.enabled = onOff(w[1]);
+    else if (w[1] == "medium") next.medium = mediumFromString(w[2]);
+    else if (w[1] == "grade") next.grade = pencilGradeFromString(w[2]);
+    else if (w[1] == "width") next.thickness.constant.width = number(w[2]);
+    else if (w[1] == "pressure") next.pressure = number(w[2]);
+    else if (w[1] == "paper") next.paper.kind = w[2];
+    else if (w[1] == "thickness" && w.size() == 4) setEnabled(next.thickness, thicknessSchemeFromString(w[2]), onOff(w[3]));
+    else if (w[1] == "modifier" && w.size() == 4) setEnabled(next.modifiers, strokeModifierFromString(w[2]), onOff(w[3]));
+    else fail("unknown style setting '" + w[1] + "'");
+    setStyle(s, next, "Style (script)");
+  } else if (c == "expect-bodies") {
+    // expect-bodies none|some|N [media]: filled DBSC outlines in the view's
+    // drawing; with "media", some layer must also carry a media image.
+    need(1, "expect-bodies none|some|N [media]");
+    std::size_t n = 0;
+    bool media = false;
+    if (view.render.result)
+      for (const DrawingLayer& l : view.render.result->drawing.layers) n += l.shapes.size(), media |= bool(l.media);
+    const bool ok = w[1] == "none" ? n == 0 : w[1] == "some" ? n > 0 : int(n) == integer(w[1]);
+    if (!ok) fail("expected " + w[1] + " bodies in the view, found " + std::to_string(n));
+    if (w.size() > 2 && w[2] == "media" && !media) fail("expected a media layer in the view, found none");
   } else if (c == "wait-strokes") {
     waitingStrokes_ = true;
   } else if (c == "cancel-strokes") {

@@ -115,6 +115,7 @@ void drawSidePanel(Ui& ui, AppState& state, double x, double y, double width, do
 void drawToolsSection(const Document& document, ViewState& view, Tools& tools, Feedback& feedback);
 void drawLinesSection(Ui& ui, AppState& state);
 void drawStrokesSection(Ui& ui, AppState& state);
+void drawStyleSection(Ui& ui, AppState& state);
 void drawSceneSection(Ui& ui, AppState& state);
 // The export size and PNG background (scene.output: saved, undoable), shown
 // in the scene section and in the export dialog.

@@ -20,24 +20,42 @@ namespace {
 
 [[noreturn]] void fail(const std::string& what) { throw ParameterError("disk B-spline fit to tolerance: " + what); }
 
-// The data after merging consecutive (near-)coincident centres.
-std::vector<Vec3> mergedData(const std::vector<Vec2>& points, const std::vector<double>& radii, bool closed) {
+// The data after merging consecutive centres closer than a quarter of the
+// tolerance (the larger radius kept): such near-duplicates (a tip, a
+// subdivided corner) make the knot spans of their parameters tiny and the
+// interpolation system nearly singular, so its control disks fly far off
+// while the curve still passes through every datum. Merged, a datum moves
+// by less than tolerance / 4.
+std::vector<Vec3> mergedData(const std::vector<Vec2>& points, const std::vector<double>& radii, bool closed,
+                             double tolerance) {
   double extent = 1.0;
   for (Vec2 q : points) extent = std::max({extent, std::abs(q.x), std::abs(q.y)});
-  const double eps = 1e-12 * extent;
+  const double eps = std::max(1e-12 * extent, 0.25 * tolerance);
   std::vector<Vec3> out;
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Vec3 q{points[k].x, points[k].y, radii[k]};
-    if (!out.empty() && norm(Vec2{q.x - out.back().x, q.y - out.back().y}) <= eps)
-      out.back().z = std::max(out.back().z, q.z);
-    else
+    const bool last = k + 1 == points.size() && !closed;
+    if (!out.empty() && norm(Vec2{q.x - out.back().x, q.y - out.back().y}) <= eps) {
+      // An open curve keeps its true end point: the last datum replaces the one before.
+      if (last && out.size() > 1) out.back() = Vec3{q.x, q.y, std::max(out.back().z, q.z)};
+      else out.back().z = std::max(out.back().z, q.z);
+    } else {
       out.push_back(q);
+    }
   }
   if (closed && out.size() > 1 && norm(Vec2{out.back().x - out[0].x, out.back().y - out[0].y}) <= eps) {
     out[0].z = std::max(out[0].z, out.back().z);
     out.pop_back();
   }
   return out;
+}
+
+// Distance from x to the segment [a, b].
+double segmentDistance(Vec2 x, Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  const double l2 = dot(d, d);
+  const double t = l2 > 0 ? std::clamp(dot(x - a, d) / l2, 0.0, 1.0) : 0.0;
+  return norm(x - (a + d * t));
 }
 
 struct Candidate {
@@ -65,6 +83,20 @@ Candidate tryCount(const std::vector<Vec3>& data, const std::vector<double>& u, 
     const DiskPoint at = pieces.evaluate(u[std::size_t(k)]);
     const Vec3 q = data[std::size_t(k)];
     out.holds = norm(at.centre - Vec2{q.x, q.y}) <= tolerance && std::abs(at.radius - q.z) <= tolerance;
+  }
+  // Between data too: at each interval's middle parameter the centre stays
+  // within the tolerance plus a quarter of the interval's chord of that
+  // chord (a bend may bulge off it), and the radius within the tolerance of
+  // the two data radii's range, so no wiggle between data passes.
+  const int intervals = closed ? m : m - 1;
+  for (int k = 0; k < intervals && out.holds; ++k) {
+    const int j = (k + 1) % m;
+    const double uj = j == 0 ? u[std::size_t(k)] + (1 - u[std::size_t(k)]) : u[std::size_t(j)];
+    const DiskPoint at = pieces.evaluate(0.5 * (u[std::size_t(k)] + uj));
+    const Vec3 a = data[std::size_t(k)], b = data[std::size_t(j)];
+    const Vec2 pa{a.x, a.y}, pb{b.x, b.y};
+    out.holds = segmentDistance(at.centre, pa, pb) <= tolerance + 0.25 * norm(pb - pa) &&
+                at.radius <= std::max(a.z, b.z) + tolerance && at.radius >= std::min(a.z, b.z) - tolerance;
   }
   return out;
 }
@@ -110,7 +142,7 @@ DiskBSpline fitDiskBSpline(const std::vector<Vec2>& points, const std::vector<do
       fail("non-finite value at data point " + std::to_string(k));
     if (radii[k] < 0) fail("negative radius " + numberText(radii[k]) + " at data point " + std::to_string(k));
   }
-  std::vector<Vec3> data = mergedData(points, radii, closed);
+  std::vector<Vec3> data = mergedData(points, radii, closed, tolerance);
   const int m = int(data.size());
   if (m == 1) {
     const Disk d = dbsc_detail::drop(data[0]);

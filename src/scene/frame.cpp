@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "frame_internal.h"
+
 namespace photic {
 
 namespace {
@@ -19,8 +21,10 @@ double pixelLength(const std::vector<Polyline2D>& lines) {
   return total;
 }
 
-// The strength a fading type is measured against: the applied absolute
-// threshold, or without one the median strength of the frame's lines.
+}  // namespace
+
+namespace detail {
+
 double fadeReference(const LineSet& set) {
   if (set.threshold > 0) return set.threshold;
   std::vector<double> s;
@@ -30,7 +34,7 @@ double fadeReference(const LineSet& set) {
   return s[s.size() / 2];
 }
 
-}  // namespace
+}  // namespace detail
 
 double strengthOpacity(double strength, double reference) {
   if (!(reference > 0) || !std::isfinite(strength)) return 1.0;
@@ -50,7 +54,7 @@ Drawing composeDrawing(const Frame& frame, const Scene& scene, std::vector<LineT
     const std::string name = toString(fl.type);
     // Fading: one reference for the visible and hidden pieces of this type;
     // 0 (no fading) gives every piece opacity 1.
-    const double reference = settings.fadeByStrength ? fadeReference(lines) : 0.0;
+    const double reference = settings.fadeByStrength ? detail::fadeReference(lines) : 0.0;
     auto opacities = [&](const std::vector<Polyline>& pieces) {
       std::vector<double> o;
       o.reserve(pieces.size());
@@ -86,6 +90,7 @@ Drawing composeDrawing(const Frame& frame, const Scene& scene, std::vector<LineT
   if (frame.strokes)
     for (auto& l : strokeLayers(*frame.strokes, scene.strokes)) drawing.layers.push_back(std::move(l));
   if (frame.shading) drawing.underlay = *frame.shading;
+  detail::applyStyledLayers(drawing, frame, scene);
   return drawing;
 }
 

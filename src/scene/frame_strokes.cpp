@@ -5,12 +5,13 @@
 #include <cstdio>
 
 #include "photic/scene/frame.h"
+#include "photic/scene/photo_drawing.h"
+#include "frame_internal.h"
 
 namespace photic {
 
-namespace {
+namespace detail {
 
-// A hue per stroke, golden-ratio apart so neighbours differ (colour by stroke).
 std::string strokeColor(std::size_t i) {
   const double h = std::fmod(0.13 + 0.618033988749895 * double(i), 1.0) * 6;
   const double s = 0.75, v = 0.85, c = v * s, x = c * (1 - std::fabs(std::fmod(h, 2.0) - 1)), m = v - c;
@@ -29,7 +30,20 @@ std::string strokeColor(std::size_t i) {
   return text;
 }
 
-}  // namespace
+std::string strokeLayerName(const StrokeSet& strokes, const Stroke& stroke, const SceneStrokes& settings) {
+  const int K = strokes.levelK[std::size_t(stroke.level)];
+  if (K == kEdgeChainLevel) return "edges";  // a photograph's chains, not cut into strokes (photo_drawing.h)
+  std::string name = K > 0 ? "strokes K=" + std::to_string(K) : "strokes " + toString(Segmentation::CurvatureBreaks);
+  if (settings.layerPerType) name += ' ' + toString(stroke.type);
+  return name;
+}
+
+bool levelHidden(const SceneStrokes& settings, int level) {
+  const auto& hidden = settings.hiddenLevels;
+  return std::find(hidden.begin(), hidden.end(), level) != hidden.end();
+}
+
+}  // namespace detail
 
 std::vector<StrokeInputLine> strokeInputs(const Frame& frame, const StrokeParameters& parameters) {
   std::vector<StrokeInputLine> out;
@@ -79,16 +93,10 @@ StrokesKey strokesKey(const Frame& frame, const StrokeParameters& parameters) {
 
 std::vector<DrawingLayer> strokeLayers(const StrokeSet& strokes, const SceneStrokes& settings) {
   std::vector<DrawingLayer> layers;
-  auto levelName = [&](std::size_t l) {
-    const int K = strokes.levelK[l];
-    if (K > 0) return "strokes K=" + std::to_string(K);
-    return "strokes " + toString(Segmentation::CurvatureBreaks);
-  };
   // Layer of (level, type): found or made in stroke order, so the layers come
   // out coarse to fine and, within a level, in the order types first appear.
   auto layerOf = [&](const Stroke& s) -> DrawingLayer& {
-    std::string name = levelName(std::size_t(s.level));
-    if (settings.layerPerType) name += ' ' + toString(s.type);
+    const std::string name = detail::strokeLayerName(strokes, s, settings);
     for (DrawingLayer& l : layers)
       if (l.name == name) return l;
     return layers.emplace_back(DrawingLayer{name, settings.style, {}});
@@ -97,14 +105,13 @@ std::vector<DrawingLayer> strokeLayers(const StrokeSet& strokes, const SceneStro
   // layers come out coarse to fine. A stroke's sketchy rounds share its colour.
   std::size_t drawn = 0;
   for (const Stroke& s : strokes.strokes) {
-    const auto& hidden = settings.hiddenLevels;
-    if (std::find(hidden.begin(), hidden.end(), s.level) != hidden.end()) continue;
+    if (detail::levelHidden(settings, s.level)) continue;
     if (s.round == 0) ++drawn;
     Polyline2D p;
     p.points = s.points;
     p.closed = s.closed;
     p.opacity = settings.parameters.opacity;
-    if (settings.parameters.colorByStroke) p.color = strokeColor(drawn - 1);
+    if (settings.parameters.colorByStroke) p.color = detail::strokeColor(drawn - 1);
     layerOf(s).polylines.push_back(std::move(p));
   }
   return layers;

@@ -125,9 +125,13 @@ inline ojson style(const LineStyle& s) {
 
 namespace photic {
 struct SceneStrokes;
+struct SceneStyle;
 namespace detail {
 // The scene file's "strokes" section (scene_strokes_json.cpp, docs/scene-format.md).
 void readStrokes(Reader& root, SceneStrokes& strokes);
 ojson strokesJson(const SceneStrokes& strokes);
+// The scene file's "style" section (scene_style_json.cpp, docs/style.md).
+void readSceneStyle(Reader& root, SceneStyle& style);
+ojson sceneStyleJson(const SceneStyle& style);
 }  // namespace detail
 }  // namespace photic

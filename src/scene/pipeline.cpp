@@ -13,6 +13,7 @@
 #include "photic/core/error.h"
 #include "photic/lines/extract.h"
 #include "photic/render/shading.h"
+#include "style_stage.h"
 
 namespace photic {
 
@@ -128,6 +129,7 @@ struct RenderSession::State {
   std::optional<StrokesKey> strokesCacheKey;
   std::shared_ptr<const StrokeSet> strokes;
   StrokeStats strokeStats;
+  detail::StyleStage style;
   // Time spent by prepare() since the last render, reported by that render.
   double loadMs = 0, geometryMs = 0;
 };
@@ -396,6 +398,8 @@ RenderResult RenderSession::render(const Scene& scene, const std::function<bool(
     frame->strokes = s.strokes;
     result.strokes = s.strokeStats;
   }
+
+  if (scene.style.enabled) s.style.run(*frame, scene, geometry, camera, s.geometryGeneration, result, cached);
 
   result.addTiming("projection", timed([&] { result.drawing = composeDrawing(*frame, scene, &result.lines); }));
   result.frame = std::move(frame);

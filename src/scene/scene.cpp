@@ -9,7 +9,7 @@ namespace photic {
 
 namespace {
 
-LineStyle style(const char* color, double width, bool dashed) {
+LineStyle lineStyle(const char* color, double width, bool dashed) {
   LineStyle s;
   s.color = color;
   s.width = width;
@@ -20,7 +20,7 @@ LineStyle style(const char* color, double width, bool dashed) {
 
 // Hidden parts are drawn the same way for every type: thin, grey, dashed, so
 // they read as construction lines under the drawing.
-LineStyle hiddenStyle() { return style("#9a9a9a", 0.8, true); }
+LineStyle hiddenStyle() { return lineStyle("#9a9a9a", 0.8, true); }
 
 // The shortest text that reads back as v.
 std::string str(double v) {
@@ -51,6 +51,45 @@ void validateStyle(const LineStyle& s, const std::string& field) {
   requireAtLeast(s.width, 0, field + ".width");
   requireAtLeast(s.opacity, 0, field + ".opacity");
   if (s.opacity > 1) throw ParameterError(field + ".opacity must be <= 1 (got " + str(s.opacity) + ")");
+}
+
+void requireWithin(double v, double low, double high, const std::string& field) {
+  requireAtLeast(v, low, field);
+  if (v > high) throw ParameterError(field + " must be <= " + str(high) + " (got " + str(v) + ")");
+}
+
+// The style section (docs/style.md): the stage's own checks (thickness,
+// modifiers, paper kind) with the section's field names in front.
+void validateSceneStyle(const SceneStyle& s) {
+  auto within = [](const char* prefix, auto check) {
+    try {
+      check();
+    } catch (const ParameterError& e) {
+      throw ParameterError(std::string(prefix) + e.what());
+    }
+  };
+  within("style.", [&] { validateThicknessParameters(s.thickness); });
+  within("style.", [&] { validateStrokeModifiers(s.modifiers); });
+  requireWithin(s.pressure, 0, 1, "style.pressure");
+  requireWithin(s.tolerance, 0.01, 10, "style.tolerance");
+  requireWithin(s.jitter, 0, 50, "style.jitter");
+  requireWithin(s.paper.roughness, 0, 1, "style.paper.roughness");
+  if (s.paper.image.empty()) within("style.paper.kind: ", [&] { paperParameters(s.paper.kind); });
+  for (std::size_t i = 0; i < s.overrides.size(); ++i) {
+    const StyleOverride& o = s.overrides[i];
+    const std::string field = "style.overrides[" + std::to_string(i) + "]";
+    if (o.level && *o.level < 0) throw ParameterError(field + ".level must be >= 0 (got " + std::to_string(*o.level) + ")");
+    if (!o.color.empty()) {
+      try {
+        parseColor(o.color);
+      } catch (const std::exception&) {
+        throw ParameterError(field + ".color must be \"#rrggbb\" (got \"" + o.color + "\")");
+      }
+    }
+    if (o.opacity) requireWithin(*o.opacity, 0, 1, field + ".opacity");
+    if (o.widthFactor) requireWithin(*o.widthFactor, 0.01, 100, field + ".width_factor");
+    if (o.pressure) requireWithin(*o.pressure, 0, 1, field + ".pressure");
+  }
 }
 
 void validateThreshold(const StrengthThreshold& t, const std::string& field) {
@@ -88,13 +127,13 @@ void validateLight(const SceneLight& l, const std::string& field) {
 
 Scene::Scene() {
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    lines[i].visible = style("#000000", 1.2, false);
+    lines[i].visible = lineStyle("#000000", 1.2, false);
     lines[i].hidden = hiddenStyle();
   }
   // Each type's defaults are its row of the line-type table (lines/extract.h).
   for (const LineTypeInfo& info : lineTypeTable()) {
     LineTypeSettings& l = lineType(info.type);
-    l.visible = style(info.color, info.width, false);
+    l.visible = lineStyle(info.color, info.width, false);
     l.enabled = info.enabledByDefault;
     l.threshold = info.threshold;
     l.trim = info.trim;
@@ -162,6 +201,7 @@ void validateScene(const Scene& s) {
 
   validateStrokeParameters(s.strokes.parameters);
   validateStyle(s.strokes.style, "strokes.style");
+  validateSceneStyle(s.style);
 
   requireAtLeast(s.visibility.offset, 0, "visibility.offset");
   requireAtLeast(s.visibility.contourOffset, 0, "visibility.contour_offset");

@@ -221,6 +221,7 @@ Scene readScene(const json& root, const std::string& file, const std::string& ba
     rv.finish();
   }
   detail::readStrokes(r, s.strokes);
+  detail::readSceneStyle(r, s.style);
   r.finish();
 
   try {
@@ -230,6 +231,9 @@ Scene readScene(const json& root, const std::string& file, const std::string& ba
   }
   if (!baseDir.empty() && fs::path(s.mesh.path).is_relative())
     s.mesh.path = (fs::path(baseDir) / s.mesh.path).lexically_normal().string();
+  std::string& paper = s.style.paper.image;
+  if (!baseDir.empty() && !paper.empty() && fs::path(paper).is_relative())
+    paper = (fs::path(baseDir) / paper).lexically_normal().string();
   return s;
 }
 
@@ -253,8 +257,8 @@ ojson light(const SceneLight& l) {
   return j;
 }
 
-// The mesh path as it should appear in a file stored in baseDir.
-std::string relativeMeshPath(const std::string& mesh, const std::string& baseDir) {
+// A file path (the mesh, a paper image) as it should appear in a file stored in baseDir.
+std::string relativeFilePath(const std::string& mesh, const std::string& baseDir) {
   if (baseDir.empty()) return mesh;
   std::error_code ec;
   const fs::path abs = fs::absolute(mesh, ec).lexically_normal();
@@ -312,7 +316,7 @@ std::string oneLine(std::string s) {
 std::string toJson(const Scene& s, const std::string& baseDir) {
   ojson j;
   j["photic_scene"] = kFormatVersion;
-  j["mesh"] = {{"path", relativeMeshPath(s.mesh.path, baseDir)},
+  j["mesh"] = {{"path", relativeFilePath(s.mesh.path, baseDir)},
                {"reject_non_manifold", s.mesh.rejectNonManifold},
                {"weld_vertices", s.mesh.weldVertices}};
   j["geometry"] = {{"smooth_normals", s.geometry.smoothNormals},
@@ -362,6 +366,8 @@ std::string toJson(const Scene& s, const std::string& baseDir) {
                      {"contour_offset", s.visibility.contourOffset},
                      {"refinement_steps", s.visibility.refinementSteps}};
   j["strokes"] = detail::strokesJson(s.strokes);
+  j["style"] = detail::sceneStyleJson(s.style);
+  if (!s.style.paper.image.empty()) j["style"]["paper"]["image"] = relativeFilePath(s.style.paper.image, baseDir);
   return compactNumberArrays(j.dump(2)) + "\n";
 }
 

@@ -46,6 +46,15 @@ std::string statsJson(const RenderResult& r) {
                       {"discretization", s.discretizationMs},
                       {"fit", s.fitMs}}}};
   }
+  if (r.style) {
+    const StyleStats& s = *r.style;
+    j["style"] = {{"inputs", s.inputs},
+                  {"bodies", s.bodies},
+                  {"control_disks", s.controlDisks},
+                  {"media_strokes", s.mediaStrokes},
+                  {"timings_ms",
+                   {{"bodies", s.bodiesMs}, {"fit", s.fitMs}, {"outline", s.outlineMs}, {"media", s.mediaMs}}}};
+  }
   ojson timings = ojson::object();
   for (const auto& [stage, ms] : r.timingsMs) timings[stage] = ms;
   j["timings_ms"] = timings;

@@ -72,8 +72,11 @@ TEST(DbscFit, EveryDataDiskWithinToleranceFewerDisksWhenLooser) {
   std::vector<Vec2> points;
   std::vector<double> radii;
   penStroke(400, 11, points, radii);
+  // The stroke's ±0.3 px noise needs every datum below a tolerance of about
+  // 0.3 (a curve through each, no wiggle between: see below), so the counts
+  // fall from 0.05 to 0.5 and on.
   std::size_t previous = 0;
-  for (double tol : {0.05, 0.25, 1.0, 4.0}) {
+  for (double tol : {0.05, 0.5, 1.0, 4.0}) {
     const DiskBSpline c = fitDiskBSpline(points, radii, false, tol);
     const Errors e = dataErrors(c, points, radii);
     std::printf("pen stroke of 400 points, tolerance %.2f: degree %d, %zu control disks, max centre error %.3f, max "
@@ -182,7 +185,7 @@ TEST(DbscFit, LongStrokeOfThousandsOfPoints) {
   std::vector<Vec2> points;
   std::vector<double> radii;
   penStroke(5000, 3, points, radii);
-  for (double tol : {0.5, 0.25}) {
+  for (double tol : {1.0, 0.5}) {
     const DiskBSpline c = fitDiskBSpline(points, radii, false, tol);
     const Errors e = dataErrors(c, points, radii);
     std::printf("pen stroke of 5000 points, tolerance %.2f: %zu control disks, errors %.3f %.3f\n", tol, c.disks.size(),
@@ -218,4 +221,40 @@ TEST(DbscFit, BadInputGivesOneClearLine) {
     std::printf("fit error: %s\n", c.got.c_str());
     EXPECT_EQ(c.got, c.expected);
   }
+}
+
+// Near-duplicate data (a stroke's tip, a subdivided corner: points 1e-3 px
+// apart) made the interpolation system nearly singular, and least squares
+// with nearly as many control disks as data oscillates the same way (a pen
+// stroke with 300 disks for 400 data: within 0.25 px at every datum, 55 px
+// off between two): the curve passed every datum check and flew far off
+// between them. The fit now merges data closer than tolerance / 4 and checks
+// between data, so the whole curve stays by the data polyline.
+TEST(DbscFit, NearDuplicateDataDoNotThrowTheCurveOff) {
+  std::vector<Vec2> q;
+  std::vector<double> r;
+  for (int k = 0; k < 80; ++k) {
+    const double t = k * 0.025;
+    q.push_back({100 + 60 * std::cos(t), 100 + 60 * std::sin(t) + (k % 2 ? 0.3 : -0.3)});
+    r.push_back(1.25 + 0.3 * std::sin(5 * t));
+    if (k == 0 || k == 40) q.push_back(q.back() + Vec2{1e-3, 0}), r.push_back(r.back());
+  }
+  const double tolerance = 0.25;
+  const DiskBSpline c = fitDiskBSpline(q, r, false, tolerance);
+  double worst = 0;
+  const double a = startParameter(c), b = endParameter(c);
+  for (int s = 0; s <= 4000; ++s) {
+    const DiskPoint p = evaluate(c, a + (b - a) * s / 4000.0);
+    double nearest = 1e300;
+    for (std::size_t k = 0; k + 1 < q.size(); ++k) {
+      const Vec2 d = q[k + 1] - q[k];
+      const double l2 = dot(d, d);
+      const double t = l2 > 0 ? std::clamp(dot(p.centre - q[k], d) / l2, 0.0, 1.0) : 0.0;
+      nearest = std::min(nearest, norm(p.centre - (q[k] + d * t)));
+    }
+    worst = std::max(worst, nearest);
+  }
+  std::printf("%zu data, %zu control disks, farthest centre from the data polyline %.4f px\n", q.size(),
+              c.disks.size(), worst);
+  EXPECT_LT(worst, tolerance + 0.5);
 }

@@ -528,3 +528,45 @@ TEST_F(Gui, StrokesPanelRunsOnTheWorkerAndMatchesTheExport) {
   EXPECT_GT(covered, w * h / 100);
   EXPECT_LT(differing, w * h / 50) << differing << " of " << w * h << " pixels differ";
 }
+
+// The Style panel's edits reach the view from the worker: ink bodies first,
+// then a pencil drawing with its media layer, each one undoable; the saved
+// scene renders the same bodies from photic-render.
+TEST_F(Gui, StylePanelDrawsBodiesAndMediaAndMatchesTheExport) {
+  REQUIRE_XVFB();
+  const std::string script = "view 30 15\n"
+                             "style on\n"
+                             "wait-strokes\n"
+                             "expect-bodies some\n"
+                             "style width 4\n"
+                             "wait-strokes\n"
+                             "expect-bodies some\n"
+                             "save " + path("ink.json") + "\n"
+                             "screenshot " + path("ink.png") + "\n"
+                             "style medium pencil\n"
+                             "style grade 6B\n"
+                             "wait-strokes\n"
+                             "expect-bodies some media\n"
+                             "screenshot " + path("pencil.png") + "\n"
+                             "undo\n"
+                             "undo\n"
+                             "undo\n"
+                             "undo\n"
+                             "wait-strokes\n"
+                             "expect-bodies none\n";
+  const Outcome o = gui(script, "--stats " + quote(path("stats.json")), "assets/meshes/spot.obj");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto view = nlohmann::json::parse(readFile(path("stats.json")))["view"];
+  const int x = view["x"], y = view["y"], w = view["width"], h = view["height"];
+  const Outcome cli = shell(quote(renderBinary()) + " " + quote(path("ink.json")) + " --size " + std::to_string(w) +
+                            "x" + std::to_string(h) + " -o " + quote(path("export.png")) + " -o " +
+                            quote(path("export.svg")));
+  ASSERT_EQ(cli.code, 0) << cli.err;
+  EXPECT_NE(readFile(path("export.svg")).find("<path d=\"M"), std::string::npos);
+  const photic::RasterImage shot = photic::readPng(path("ink.png"));
+  const photic::RasterImage exported = photic::readPng(path("export.png"));
+  const auto [differing, covered] = compareViewWithExport(shot, x, y, exported, 200);
+  std::printf("style view %dx%d: %d inked pixels in the export, %d differ from the view\n", w, h, covered, differing);
+  EXPECT_GT(covered, w * h / 200);
+  EXPECT_LT(differing, w * h / 50) << differing << " of " << w * h << " pixels differ";
+}

@@ -5,6 +5,8 @@
 // working space, so a scene stays valid whatever normalisation the loader uses.
 #pragma once
 #include <array>
+#include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <variant>
@@ -20,6 +22,9 @@
 #include "photic/output/writers.h"
 #include "photic/render/shading.h"
 #include "photic/strokes/strokes.h"
+#include "photic/style/media.h"
+#include "photic/style/modifiers.h"
+#include "photic/style/thickness.h"
 #include "photic/visibility/visibility.h"
 
 namespace photic {
@@ -155,6 +160,58 @@ struct SceneStrokes {
   bool operator==(const SceneStrokes&) const = default;
 };
 
+// What one group of lines or strokes differs in from the style's look
+// (docs/style.md, "Overrides"): the first override whose type and level match
+// a stroke sets each field it gives; later matching overrides set the fields
+// the earlier ones left unset.
+struct StyleOverride {
+  std::optional<LineType> type;  // none: every type
+  std::optional<int> level;      // index into strokes.parameters.levels; none: every level and plain lines
+  std::optional<Medium> medium;
+  std::string color;             // "#rrggbb"; empty: the layer's colour
+  std::optional<double> opacity;      // multiplies the layer's opacity, 0..1
+  std::optional<double> widthFactor;  // multiplies the thickness, > 0
+  std::optional<PencilGrade> grade;
+  std::optional<double> pressure;     // 0..1
+
+  bool operator==(const StyleOverride&) const = default;
+};
+
+// The sheet the media lie on (style/paper.h): a procedural kind or a tile
+// image, drawn as the drawing's background when `visible`.
+struct ScenePaper {
+  std::string kind = "medium";  // "smooth", "medium", "rough"
+  std::string image;            // a tile image (PNG); when set, it replaces `kind`
+  double roughness = 1;         // of an image paper, 0..1
+  bool visible = true;
+  std::uint64_t seed = 1;       // of a procedural paper
+
+  bool operator==(const ScenePaper&) const = default;
+};
+
+// Lines and strokes drawn as disk B-spline bodies in a medium (SPEC 5,
+// docs/style.md): the visible lines (or the strokes stage's strokes) through
+// the stroke modifiers and thickness schemes, fitted as DBSCs within
+// `tolerance`, exported as filled outlines and, in a medium other than ink,
+// rendered with its texture on paper. Colour and opacity come from each
+// layer's own style (the line type's visible style, strokes.style).
+struct SceneStyle {
+  bool enabled = false;
+  Medium medium = Medium::Ink;
+  PencilGrade grade = PencilGrade::HB;
+  double pressure = 1;  // 0..1
+  ThicknessParameters thickness;
+  StrokeModifiers modifiers;
+  double tolerance = 0.25;  // pixels at 1024 px width: the DBSC fit and the outline's Béziers
+  ScenePaper paper;
+  double jitter = 0;        // pixels at 1024 px width: the pencil's d_rnd (SPEC 5.6)
+  std::uint64_t seed = 1;   // of the thickness and modifiers' randomness and the media textures
+  bool mediaInSvg = false;  // media layers also as raster layers in the SVG
+  std::vector<StyleOverride> overrides;
+
+  bool operator==(const SceneStyle&) const = default;
+};
+
 struct Scene {
   SceneMesh mesh;
   SceneGeometry geometry;
@@ -166,6 +223,7 @@ struct Scene {
   SceneShading shading;
   VisibilityParameters visibility;
   SceneStrokes strokes;
+  SceneStyle style;
 
   // Starts from the artist-facing defaults (see defaultScene()).
   Scene();

@@ -17,6 +17,9 @@
 
 namespace photic {
 
+struct StyledFrame;
+struct MediaLayers;
+
 struct LineTypeStats {
   LineType type = LineType::Pel;
   std::size_t candidates = 0;      // polylines found before the strength threshold
@@ -46,6 +49,14 @@ struct Frame {
   // The strokes stage's result when the scene enables it: the visible lines
   // of scene.strokes' types cut into strokes (pixels at the output size).
   std::shared_ptr<const StrokeSet> strokes;
+  // The style stage's result when the scene enables it (styled.h): bodies
+  // and outlines per layer, and the media images and paper of the layers in
+  // a medium other than ink.
+  std::shared_ptr<const StyledFrame> styled{};
+  std::shared_ptr<const MediaLayers> media{};
+  // Lambert brightness of the surface at the output size (row-major, in
+  // [0, 1], -1 off the surface), when the style's isophote scheme reads it.
+  std::shared_ptr<const std::vector<float>> brightness{};
 };
 
 // The strokes stage's input: every visible piece of the frame's types that
@@ -77,7 +88,9 @@ std::vector<DrawingLayer> strokeLayers(const StrokeSet& strokes, const SceneStro
 // by strength where the type asks (strengthOpacity), hidden layers (when
 // scene.output.hiddenLines) below the visible ones, the shading as underlay.
 // With frame.strokes, the visible layers of the stroked types are replaced by
-// the stroke layers, drawn above every line layer.
+// the stroke layers, drawn above every line layer. With frame.styled, every
+// styled layer's polylines are replaced by its bodies' filled outlines (and
+// media image), the paper drawn under everything (styled.h).
 // Reads only the styles, fading and output flags of `scene`; the lines are
 // the frame's. Fills one LineTypeStats per frame type when `stats` is given.
 Drawing composeDrawing(const Frame& frame, const Scene& scene, std::vector<LineTypeStats>* stats = nullptr);

@@ -17,6 +17,7 @@
 #include "photic/output/Drawing.h"
 #include "photic/scene/Scene.h"
 #include "photic/scene/frame.h"
+#include "photic/scene/styled.h"
 #include "photic/visibility/visibility.h"
 
 namespace photic {
@@ -41,6 +42,8 @@ struct RenderResult {
   std::vector<std::string> cachedStages;
   // The strokes stage's counts, timings and warnings, when the scene enables it.
   std::optional<StrokeStats> strokes;
+  // The style stage's counts and timings, when the scene enables it (styled.h).
+  std::optional<StyleStats> style;
 
   void addTiming(const std::string& stage, double ms) { timingsMs.emplace_back(stage, ms); }
 };

@@ -27,6 +27,7 @@ struct SmoothModifier {
   bool enabled = false;
   int iterations = 4;  // 0..1000
   double strength = 0.5;
+  bool operator==(const SmoothModifier&) const = default;
 };
 
 // Noise displacement along the normal: p(s) + amplitude · n(s / period) · N(s),
@@ -36,6 +37,7 @@ struct DisplaceModifier {
   bool enabled = false;
   double amplitude = 1;  // px, >= 0
   double period = 30;    // px, > 0
+  bool operator==(const DisplaceModifier&) const = default;
 };
 
 // Backbone stretcher: each end of an open stroke moves out by `length` along
@@ -44,6 +46,7 @@ struct DisplaceModifier {
 struct StretchModifier {
   bool enabled = false;
   double length = 4;  // px, >= 0
+  bool operator==(const StretchModifier&) const = default;
 };
 
 // Tip remover: `length` is cut from both ends of an open stroke; a stroke
@@ -51,6 +54,7 @@ struct StretchModifier {
 struct TipRemoveModifier {
   bool enabled = false;
   double length = 4;  // px, >= 0
+  bool operator==(const TipRemoveModifier&) const = default;
 };
 
 // Dashed line: up to three (dash, gap) pairs repeated along the arc length
@@ -65,6 +69,7 @@ struct DashGap {
 struct DashModifier {
   bool enabled = false;
   std::vector<DashGap> pattern{{8, 4}};  // 1..3 pairs
+  bool operator==(const DashModifier&) const = default;
 };
 
 struct StrokeModifiers {

@@ -47,6 +47,7 @@ struct ThicknessInput {
 struct ConstantThickness {
   bool enabled = true;
   double width = 2.5;
+  bool operator==(const ConstantThickness&) const = default;
 };
 
 // Random, seeded per stroke (key: context seed, input id):
@@ -58,6 +59,7 @@ struct RandomThickness {
   double strokeAmplitude = 0.25;  // a in [0, 1]
   double alongAmplitude = 0.15;   // b in [0, 1]
   double period = 40;             // px
+  bool operator==(const RandomThickness&) const = default;
 };
 
 // Where the depth scheme's [near, far] comes from: the context (the frame's
@@ -72,6 +74,7 @@ struct DepthThickness {
   double minFactor = 0.5;  // at far
   double maxFactor = 1.5;  // at near
   DepthRange range = DepthRange::Frame;
+  bool operator==(const DepthThickness&) const = default;
 };
 
 // Curvature of the 2D stroke: κ the Menger curvature (circle through the
@@ -84,6 +87,7 @@ struct CurvatureThickness {
   bool enabled = false;
   double bendFactor = 0.6;  // >= 0; > 1 makes bends thicker
   double radius = 8;        // ρ, px
+  bool operator==(const CurvatureThickness&) const = default;
 };
 
 // Line strength: f = clamp(strength / reference, minFactor, maxFactor);
@@ -93,6 +97,7 @@ struct StrengthThickness {
   bool enabled = false;
   double reference = 0;
   double minFactor = 0.5, maxFactor = 1.5;
+  bool operator==(const StrengthThickness&) const = default;
 };
 
 // Isophote distance (Goodwin et al. 2007): a dark line stands for the dark
@@ -106,6 +111,7 @@ struct IsophoteThickness {
   double threshold = 0.5;         // in [0, 1]; isophoteLevels(1) is {0.5}
   double referenceDistance = 4;   // px: the distance of factor 1
   double minFactor = 0.25, maxFactor = 2;
+  bool operator==(const IsophoteThickness&) const = default;
 };
 
 // Taper shapes: the factor at u = (arc distance from the end) / length, u in [0, 1]:
@@ -121,6 +127,7 @@ struct TaperThickness {
   double startLength = 8, endLength = 8;  // px, >= 0 (0: that end not tapered)
   TaperShape shape = TaperShape::Smooth;
   double exponent = 1;  // Power only, > 0
+  bool operator==(const TaperThickness&) const = default;
 };
 
 // Along stroke: f is the piecewise-linear curve through (t_i, factor_i) at
@@ -132,6 +139,7 @@ struct CurvePoint {
 struct AlongStrokeThickness {
   bool enabled = false;
   std::vector<CurvePoint> curve{{0, 1}, {1, 0.5}};  // >= 2 points, t in [0, 1] strictly increasing
+  bool operator==(const AlongStrokeThickness&) const = default;
 };
 
 // Calligraphy (a broad nib held at penAngle): φ the tangent's angle,
@@ -142,6 +150,7 @@ struct CalligraphyThickness {
   bool enabled = false;
   double penAngle = 45;
   double minFactor = 0.5, maxFactor = 1.5;
+  bool operator==(const CalligraphyThickness&) const = default;
 };
 
 // Noise (Freestyle's thickness noise): the width varies by ±amplitude px,
@@ -151,6 +160,7 @@ struct NoiseThickness {
   bool enabled = false;
   double amplitude = 0.75;  // px of width, >= 0
   double period = 20;       // px
+  bool operator==(const NoiseThickness&) const = default;
 };
 
 struct ThicknessParameters {

@@ -213,3 +213,41 @@ TEST(DbscContours, BatchEqualsOneByOne) {
   curves[5].disks[2].radius = -1;
   EXPECT_THROW(outlineContours(curves, 1e-2), ParameterError);
 }
+
+TEST(DbscContours, ClosedCurveWithGapsAcrossTheSeam) {
+  // A loop whose radius peaks just before the seam (control disk 5, whose
+  // basis function peaks at t = 7): after the peak the radius falls faster
+  // than the centre moves, so some t have no envelope point, the seam
+  // (t = 8 ≡ 0) among them.
+  DiskBSpline c;
+  c.degree = 3;
+  c.closed = true;
+  for (int i = 0; i < 8; ++i) {
+    const double a = 2 * kPi * i / 8;
+    c.disks.push_back({{6 * std::cos(a), 6 * std::sin(a)}, i == 5 ? 20.0 : 0.4});
+    c.knots.push_back(i);
+  }
+  c.knots.push_back(8);
+  int invalid = 0;
+  for (double t : samples(0, 8, 801)) invalid += envelopeAt(c, t).valid ? 0 : 1;
+  const bool seamInvalid = !envelopeAt(c, 0).valid;
+  const std::vector<BezierContour> contours = outlineContours(c, 1e-3);
+  bool finite = true;
+  for (const BezierContour& loop : contours)
+    for (const CubicBezier& b : loop)
+      for (Vec2 p : {b.p0, b.p1, b.p2, b.p3}) finite = finite && std::isfinite(p.x) && std::isfinite(p.y);
+  const StrokeMesh m = triangulate(c, 1e-3);
+  double smallest = 0;
+  meshArea(m, &smallest);
+  std::printf("loop with a radius jump at the seam: %d of 801 t without envelope point (seam %s), %zu contours of %zu "
+              "and %zu segments, finite %d; triangulation %zu triangles, smallest signed area %.2e\n", invalid,
+              seamInvalid ? "without" : "with", contours.size(), contours[0].size(),
+              contours.size() > 1 ? contours[1].size() : 0, int(finite), m.triangles.size() / 3, smallest);
+  EXPECT_GT(invalid, 0);
+  EXPECT_TRUE(seamInvalid);
+  ASSERT_EQ(contours.size(), 2u);
+  for (const BezierContour& loop : contours) EXPECT_TRUE(closedAndContinuous(loop));
+  EXPECT_TRUE(finite);
+  EXPECT_EQ(m.stripVertices, int(m.positions.size()));
+  EXPECT_GT(m.triangles.size(), 0u);
+}

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <string>
 
 #include "../core/number_text.h"
@@ -212,6 +213,18 @@ std::vector<Vec2> loopVertices(const std::vector<const Sample*>& valid, const st
   return out;
 }
 
+// Polygons moved into the result (a braced list would copy them).
+std::vector<std::vector<Vec2>> loops(std::vector<Vec2>&& a) {
+  std::vector<std::vector<Vec2>> out;
+  out.push_back(std::move(a));
+  return out;
+}
+std::vector<std::vector<Vec2>> loops(std::vector<Vec2>&& a, std::vector<Vec2>&& b) {
+  std::vector<std::vector<Vec2>> out = loops(std::move(a));
+  out.push_back(std::move(b));
+  return out;
+}
+
 void appendCap(const Sample& s, Vec2 from, Vec2 to, Vec2 outward, CapStyle cap, double tolerance,
                std::vector<Vec2>& polygon) {
   if (cap == CapStyle::Round) {
@@ -242,12 +255,12 @@ std::vector<std::vector<Vec2>> outlinePolygons(const DiskBSpline& curve, double 
     polygon.push_back(start);
     appendArc(c, big->disk.radius, start, start, {0, 1}, tolerance, polygon);
     if (polygon.size() < 3) polygon.clear();
-    return {polygon};
+    return loops(std::move(polygon));
   }
   if (curve.closed) {
     std::vector<Vec2> left = loopVertices(valid, samples, true), right = loopVertices(valid, samples, false);
     std::reverse(right.begin(), right.end());
-    return {keepBoundary(left, samples), keepBoundary(right, samples)};
+    return loops(keepBoundary(left, samples), keepBoundary(right, samples));
   }
   for (const Sample* s : valid) polygon.push_back(s->envelope.left);
   const Sample& last = *valid.back();
@@ -255,7 +268,7 @@ std::vector<std::vector<Vec2>> outlinePolygons(const DiskBSpline& curve, double 
   for (auto it = valid.rbegin(); it != valid.rend(); ++it) polygon.push_back((*it)->envelope.right);
   const Sample& first = *valid.front();
   appendCap(first, first.envelope.right, first.envelope.left, -1.0 * first.disk.dcentre, cap, tolerance, polygon);
-  return {keepBoundary(polygon, samples)};
+  return loops(keepBoundary(polygon, samples));
 }
 
 std::vector<Vec2> outline(const DiskBSpline& curve, double tolerance, CapStyle cap) {

@@ -6,6 +6,7 @@
 // the span's Bernstein coefficients fails.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "../core/parallel.h"
 #include "envelope_samples.h"
@@ -268,6 +269,13 @@ void appendReversed(const std::vector<CubicBezier>& pieces, std::vector<CubicBez
   for (auto it = pieces.rbegin(); it != pieces.rend(); ++it) out.push_back({it->p3, it->p2, it->p1, it->p0});
 }
 
+// One contour, moved in (a braced list would copy it).
+std::vector<BezierContour> single(BezierContour&& contour) {
+  std::vector<BezierContour> out;
+  out.push_back(std::move(contour));
+  return out;
+}
+
 // Shared endpoints exactly (they agree to rounding already).
 void closeUp(BezierContour& path) {
   for (std::size_t i = 1; i < path.size(); ++i) path[i].p0 = path[i - 1].p3;
@@ -294,7 +302,7 @@ std::vector<BezierContour> outlineContours(const DiskBSpline& curve, double tole
     appendArcBeziers(c, r, start, opposite, {0, 1}, tolerance, circle);
     appendArcBeziers(c, r, opposite, start, {0, -1}, tolerance, circle);
     closeUp(circle);
-    return {circle};
+    return single(std::move(circle));
   }
   std::vector<CubicBezier>* sides = work.sides;
   for (int side = 0; side < 2; ++side) sides[side].clear();
@@ -345,7 +353,7 @@ std::vector<BezierContour> outlineContours(const DiskBSpline& curve, double tole
   appendReversed(sides[1], path);
   appendCap(first, first.x[1], first.x[0], -1.0 * first.disk.dcentre, cap, tolerance, path);
   closeUp(path);
-  return {path};
+  return single(std::move(path));
 }
 
 std::vector<std::vector<BezierContour>> outlineContours(const std::vector<DiskBSpline>& curves, double tolerance,

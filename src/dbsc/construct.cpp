@@ -124,12 +124,26 @@ std::vector<double> interpolationKnots(const std::vector<double>& ub, int p, boo
 }
 
 std::vector<double> approximationKnots(const std::vector<double>& ub, int p, int controlDisks, bool closed) {
-  const int m = int(ub.size());
+  const int m = int(ub.size()), n = controlDisks;
   auto at = [&](int i) { return i < m ? ub[std::size_t(i)] : 1.0; };  // ū_m = 1 closes the period
+  if (m < 2 * n) {
+    // Fewer than two data per control disk: n virtual parameters at evenly
+    // spaced fractional indices of the data (linear between neighbours), and
+    // interpolationKnots of those. As n approaches m these become the
+    // interpolation knots and the Gram matrix stays well conditioned, where
+    // (9.69) slides its knots across the data and nearly loses rank.
+    std::vector<double> v(static_cast<std::size_t>(n));
+    for (int j = 0; j < n; ++j) {
+      const double f = closed ? double(j) * m / n : double(j) * (m - 1) / (n - 1);
+      const int i = std::min(int(f), closed ? m : m - 1);
+      v[std::size_t(j)] = f - i > 0 ? (1.0 - (f - i)) * at(i) + (f - i) * at(i + 1) : at(i);
+    }
+    if (!closed) v.back() = 1.0;
+    return interpolationKnots(v, p, closed);
+  }
   if (closed) {
     // Periodic (9.69): u_j = ū at the fractional index j·m/n; with m > n each
     // span [u_j, u_{j+1}) holds at least one ū.
-    const int n = controlDisks;
     std::vector<double> U(std::size_t(n + 1));
     for (int j = 0; j < n; ++j) {
       const double f = double(j) * m / n;
@@ -139,12 +153,12 @@ std::vector<double> approximationKnots(const std::vector<double>& ub, int p, int
     U[std::size_t(n)] = U[0] + 1.0;
     return U;
   }
-  const int mm = m - 1, n = controlDisks - 1;  // last indices, as the book
-  std::vector<double> U(std::size_t(n + p + 2), 0.0);
-  for (int j = n + 1; j <= n + p + 1; ++j) U[std::size_t(j)] = 1.0;
+  const int mm = m - 1, nn = n - 1;  // last indices, as the book
+  std::vector<double> U(std::size_t(nn + p + 2), 0.0);
+  for (int j = nn + 1; j <= nn + p + 1; ++j) U[std::size_t(j)] = 1.0;
   // Knots (9.69): every knot span holds at least one parameter ū_k.
-  const double d = double(mm + 1) / double(n - p + 1);
-  for (int j = 1; j <= n - p; ++j) {
+  const double d = double(mm + 1) / double(nn - p + 1);
+  for (int j = 1; j <= nn - p; ++j) {
     const int i = int(j * d);
     const double alpha = j * d - i;
     U[std::size_t(p + j)] = (1.0 - alpha) * ub[std::size_t(i - 1)] + alpha * ub[std::size_t(i)];

@@ -20,6 +20,9 @@ namespace photic::dbsc_detail {
 namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
+// The Gram matrices are banded (cyclic for closed curves, fill only in the
+// last p rows then), so the natural order needs no fill-reducing ordering.
+using Cholesky = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
 
 // Row k of the collocation matrix: N_{first + j}(ū_k), j = 0..p, columns
 // modulo n when closed.
@@ -35,6 +38,8 @@ BasisRows basisRows(const std::vector<double>& knots, int p, int n, bool closed,
   const DiskBSpline shape{p, knots, std::vector<Disk>(std::size_t(n)), closed};
   BasisRows rows;
   rows.p = p;
+  rows.first.reserve(params.size());
+  rows.values.reserve(params.size() * std::size_t(p + 1));
   std::vector<double> window(std::size_t(2 * p + 2));
   std::vector<Vec3> ignored(std::size_t(p + 1));
   for (double u : params) {
@@ -74,7 +79,7 @@ Eigen::VectorXd nonNegative(const SparseMatrix& G, const Eigen::VectorXd& h, con
     sub.setFromTriplets(entries.begin(), entries.end());
     Eigen::VectorXd rhs(Eigen::Index(members.size()));
     for (std::size_t j = 0; j < members.size(); ++j) rhs(Eigen::Index(j)) = h(members[j]);
-    Eigen::SimplicialLDLT<SparseMatrix> solver(sub);
+    Cholesky solver(sub);
     const Eigen::VectorXd zp = solver.solve(rhs);
     for (std::size_t j = 0; j < members.size(); ++j) z(members[j]) = zp(Eigen::Index(j));
     return z;
@@ -115,6 +120,7 @@ std::vector<Vec3> interpolationControls(const std::vector<double>& knots, int p,
   const int m = int(params.size());
   const BasisRows rows = basisRows(knots, p, m, closed, params);
   std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(std::size_t(m) * std::size_t(p + 1));
   Eigen::MatrixXd rhs(m, 3);
   for (int k = 0; k < m; ++k) {
     for (int j = 0; j <= p; ++j)
@@ -148,6 +154,7 @@ std::vector<Vec3> leastSquaresControls(const std::vector<double>& knots, int p, 
   }
   if (unknowns <= 0) return out;
   std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(std::size_t(k1 - k0) * std::size_t((p + 1) * (p + 1)));
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(unknowns, 3);
   std::vector<int> cols(std::size_t(p + 1));
   std::vector<double> vals(std::size_t(p + 1));
@@ -169,7 +176,7 @@ std::vector<Vec3> leastSquaresControls(const std::vector<double>& knots, int p, 
   }
   SparseMatrix G(unknowns, unknowns);
   G.setFromTriplets(entries.begin(), entries.end());
-  Eigen::SimplicialLDLT<SparseMatrix> solver(G);
+  Cholesky solver(G);
   if (solver.info() != Eigen::Success) return {};
   const Eigen::MatrixXd X = solver.solve(h);
   if (solver.info() != Eigen::Success || !X.allFinite()) return {};

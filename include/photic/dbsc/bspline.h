@@ -143,7 +143,10 @@ DiskBSpline interpolateDisks(const std::vector<Vec2>& points, const std::vector<
 // the least squares sense at ū_k, knots by (9.69). Closed: every control
 // disk is free and the knots are (9.69) made periodic, u_j = ū at the
 // fractional index j·m/n (linear between data parameters), j = 0..n-1, so
-// every knot span holds a data parameter. Solved by the sparse normal
+// every knot span holds a data parameter. Both only while m >= 2n: with
+// fewer data per disk the knots are the interpolation knots of n virtual
+// parameters at evenly spaced fractional indices of the data, which stay
+// well conditioned as n approaches m (where (9.69) nearly loses rank). Solved by the sparse normal
 // equations (banded, cyclic when closed; Cholesky). The centres are an
 // unconstrained fit; the control radii are fitted under r_i >= 0 (an
 // active-set NNLS after Lawson-Hanson, started from the plain fit's

@@ -109,13 +109,20 @@ TEST(DbscClosed, EvaluationIsPeriodicAndSmoothAcrossTheSeam) {
     for (int d = 0; d <= 3; ++d) {
       const double jump = norm(right[d] - left[d]);
       std::printf(" %.2e", jump);
-      if (d < jumping) EXPECT_LT(jump, d < 2 ? 1e-12 : 1e-10) << "derivative " << d;
+      if (d < jumping) EXPECT_LT(jump, 1e-12) << "derivative " << d;
       if (d == jumping) EXPECT_GT(jump, 1e-2) << "derivative " << d;
     }
     std::printf("  (derivative %d must jump)\n", jumping);
-    // The radius too: r and r' continuous at a simple or double seam knot.
-    const DiskPoint at = evaluate(m, a), before = evaluate(m, b - 1e-7);
-    EXPECT_NEAR(at.radius, before.radius, 1e-6);
+    // The radius too: r and r' from the left (Taylor from the last span, exact
+    // for cubics) against the values at u_0 (the right limit).
+    const DiskPoint p0 = evaluate(m, 5.6), p1 = evaluate(m, 5.8), at = evaluate(m, a);
+    const double r3 = (p1.ddradius - p0.ddradius) / 0.2, h = b - 5.6;
+    const double rLeft = p0.radius + h * p0.dradius + h * h / 2 * p0.ddradius + h * h * h / 6 * r3;
+    const double drLeft = p0.dradius + h * p0.ddradius + h * h / 2 * r3;
+    std::printf("  radius at the seam: jumps of r, r' %.2e %.2e\n", std::abs(rLeft - at.radius),
+                std::abs(drLeft - at.dradius));
+    EXPECT_LT(std::abs(rLeft - at.radius), 1e-12);
+    EXPECT_LT(std::abs(drLeft - at.dradius), 1e-12);
   }
 }
 

@@ -6,6 +6,8 @@
 // the span's Bernstein coefficients fails.
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <mutex>
 #include <utility>
 
 #include "../core/parallel.h"
@@ -359,7 +361,20 @@ std::vector<BezierContour> outlineContours(const DiskBSpline& curve, double tole
 std::vector<std::vector<BezierContour>> outlineContours(const std::vector<DiskBSpline>& curves, double tolerance,
                                                        CapStyle cap) {
   std::vector<std::vector<BezierContour>> out(curves.size());
-  detail::parallelFor(curves.size(), 16, [&](std::size_t i) { out[i] = outlineContours(curves[i], tolerance, cap); });
+  // Every curve runs; the error of the lowest failing index is rethrown, so
+  // the message does not depend on the thread count either.
+  std::mutex guard;
+  std::size_t failed = curves.size();
+  std::exception_ptr error;
+  detail::parallelFor(curves.size(), 16, [&](std::size_t i) {
+    try {
+      out[i] = outlineContours(curves[i], tolerance, cap);
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(guard);
+      if (i < failed) failed = i, error = std::current_exception();
+    }
+  });
+  if (error) std::rethrow_exception(error);
   return out;
 }
 

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "curves.h"
@@ -210,8 +211,13 @@ TEST(DbscContours, BatchEqualsOneByOne) {
                 segments, differing);
     EXPECT_EQ(differing, 0u);
   }
+  // Two bad curves: the message is always the lower index's.
+  curves[40].knots.pop_back();
   curves[5].disks[2].radius = -1;
-  EXPECT_THROW(outlineContours(curves, 1e-2), ParameterError);
+  const std::string error = errorOf([&] { outlineContours(curves, 1e-2); });
+  std::printf("batch with bad curves 5 and 40: %s\n", error.c_str());
+  EXPECT_EQ(error, errorOf([&] { outlineContours(curves[5], 1e-2); }));
+  EXPECT_FALSE(error.empty());
 }
 
 TEST(DbscContours, ClosedCurveWithGapsAcrossTheSeam) {

@@ -23,8 +23,8 @@ using BezierContour = std::vector<CubicBezier>;
 // (envelope.h). Open curve: one contour, left envelope start → end, end cap,
 // right envelope back, start cap. Caps (CapStyle, envelope.h): Round, arcs
 // of the end disks in pieces of at most 90° by the 4/3·tan(θ/4)
-// construction, more pieces while its radial error r·(2/27)·sin⁶(θ/4)/
-// cos²(θ/4) exceeds the tolerance; Butt, one straight segment from the left
+// construction, more pieces while the bound r·(2/27)·(θ/4)⁶/cos²(π/8) of its
+// radial error r·(2/27)·sin⁶(θ/4)/cos²(θ/4) exceeds the tolerance; Butt, one straight segment from the left
 // to the right envelope point; Square, three straight segments, out by r
 // along the end tangent ±c'/|c'|, across, and back. Closed curve: two
 // contours, the left envelope loop from a round to b and the right loop
@@ -51,8 +51,8 @@ std::vector<BezierContour> outlineContours(const DiskBSpline& curve, double tole
 
 // outlineContours() of every curve, the curves spread over threads
 // (src/core/parallel.h); out[i] is outlineContours(curves[i], ...) exactly,
-// whatever the thread count. Throws as outlineContours for the first
-// invalid curve found.
+// whatever the thread count. Throws what outlineContours throws for the
+// invalid curve of lowest index (every curve is tried first).
 std::vector<std::vector<BezierContour>> outlineContours(const std::vector<DiskBSpline>& curves, double tolerance,
                                                        CapStyle cap = CapStyle::Round);
 

@@ -146,8 +146,9 @@ DiskBSpline interpolateDisks(const std::vector<Vec2>& points, const std::vector<
 // every knot span holds a data parameter. Both only while m >= 2n: with
 // fewer data per disk the knots are the interpolation knots of n virtual
 // parameters at evenly spaced fractional indices of the data, which stay
-// well conditioned as n approaches m (where (9.69) nearly loses rank). Solved by the sparse normal
-// equations (banded, cyclic when closed; Cholesky). The centres are an
+// well conditioned as n approaches m (where (9.69) nearly loses rank).
+// Solved by the sparse normal equations (banded, cyclic when closed;
+// Cholesky). The centres are an
 // unconstrained fit; the control radii are fitted under r_i >= 0 (an
 // active-set NNLS after Lawson-Hanson, started from the plain fit's
 // positive set, used only where the plain fit has a negative control

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../core/png_structure.h"
 #include "opencv_images.h"
 #include "photic/core/error.h"
 
@@ -71,6 +72,8 @@ RasterImage upright(RasterImage image, int orientation) {
 
 RasterImage readPhotograph(const std::string& path) {
   checkFile(path);
+  if (detail::hasPngSignature(path))
+    if (const std::string problem = detail::pngChunkProblem(path); !problem.empty()) refuse(path, problem);
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored (RasterImage's convention)
   auto in = OIIO::ImageInput::open(path, &config);

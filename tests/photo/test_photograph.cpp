@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "photic/core/error.h"
@@ -156,7 +157,7 @@ TEST(ReadPhotograph, BadFilesThrowInputErrorNamingTheFile) {
   writeText(dir.path / "huge.png", pngHeader(20000, 20000));
   expectInputError(dir.path / "huge.png", "image too large");
 
-  // A valid PNG and JPEG cut short: damaged data, not a half-grey picture.
+  // A valid PNG and JPEG cut short: refused, not read as a half-grey picture.
   RasterImage scene = photic::testing::shapesScene(0.5);
   photic::testing::addNoise(scene, 0.2, 1);
   writeImage(dir.path / "whole.png", scene.width, scene.height, 4, scene.rgba);
@@ -164,13 +165,13 @@ TEST(ReadPhotograph, BadFilesThrowInputErrorNamingTheFile) {
   for (std::size_t i = 0; i < scene.rgba.size(); ++i)
     if (i % 4 != 3) rgb.push_back(scene.rgba[i]);
   writeImage(dir.path / "whole.jpg", scene.width, scene.height, 3, rgb);
-  for (const char* name : {"whole.png", "whole.jpg"}) {
+  for (const auto& [name, problem] : {std::pair{"whole.png", "truncated PNG file"}, {"whole.jpg", "damaged image data"}}) {
     std::ifstream in(dir.path / name, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     ASSERT_GT(bytes.size(), 1000u);
     const fs::path cut = dir.path / (std::string("cut-") + name);
     writeText(cut, bytes.substr(0, bytes.size() / 2));
-    expectInputError(cut, "damaged image data");
+    expectInputError(cut, problem);
   }
   EXPECT_NO_THROW(readPhotograph((dir.path / "whole.png").string()));
   EXPECT_NO_THROW(readPhotograph((dir.path / "whole.jpg").string()));

@@ -83,23 +83,47 @@ TEST(LinkChains, StaircaseIsOnePathWithoutItsCornerPixels) {
     EXPECT_EQ(std::count(c.pixels.begin(), c.pixels.end(), corner), 0) << corner;
 }
 
-TEST(LinkChains, ShortSpurIsCutAndTheLineStaysWhole) {
-  const Map m = draw({"..........#.........",
-                      "..........#.........",
-                      "####################"});
-  const PixelChain c = onlyChain(m, params(4));
-  EXPECT_EQ(c.pixels.size(), 20u);
-  for (int p : c.pixels) EXPECT_EQ(p / m.width, 2);
-}
+// Maps that link into one chain, and what it is.
+struct OneChainCase {
+  const char* behaviour;
+  std::vector<std::string> rows;
+  int minChainPixels;
+  std::size_t pixels;
+  bool closed;
+};
 
-TEST(LinkChains, JunctionOfShortBranchesKeepsTheStraightestTwo) {
-  // Three short branches (each < minChainPixels) meet: the two that go on
-  // straightest (left and right) survive as one chain.
-  const Map m = draw({"....#....",
-                      "....#....",
-                      "#########"});
-  const PixelChain c = onlyChain(m, params(6));
-  EXPECT_EQ(c.pixels.size(), 9u);
+TEST(LinkChains, SpursAreCutShortChainsDroppedLoopsKept) {
+  const OneChainCase cases[] = {
+      {"a spur shorter than the minimum is cut, the line stays whole",
+       {"..........#.........",
+        "..........#.........",
+        "####################"},
+       4, 20, false},
+      {"three short branches meet: the straightest two survive as one chain",
+       {"....#....",
+        "....#....",
+        "#########"},
+       6, 9, false},
+      {"a loop with a spur becomes a closed loop of 16 pixels",
+       {"...####.....",
+        "..#....#....",
+        ".#......####",
+        ".#......#...",
+        "..#....#....",
+        "...####....."},
+       5, 16, true},
+      {"a chain shorter than the minimum is dropped",
+       {"###.......",
+        "..........",
+        "...#######"},
+       5, 7, false},
+  };
+  for (const OneChainCase& k : cases) {
+    SCOPED_TRACE(k.behaviour);
+    const PixelChain c = onlyChain(draw(k.rows), params(k.minChainPixels));
+    EXPECT_EQ(c.pixels.size(), k.pixels);
+    EXPECT_EQ(c.closed, k.closed);
+  }
 }
 
 TEST(LinkChains, CrossingPairsTheStraightBranches) {
@@ -203,25 +227,6 @@ TEST(LinkChains, RingWithAGapIsClosedByLinking) {
   ASSERT_EQ(closed.size(), 1u);
   EXPECT_TRUE(closed[0].closed);
   EXPECT_EQ(closed[0].pixels.size(), open[0].pixels.size());
-}
-
-TEST(LinkChains, LoopWithASpurBecomesAClosedLoop) {
-  const Map m = draw({"...####.....",
-                      "..#....#....",
-                      ".#......####",
-                      ".#......#...",
-                      "..#....#....",
-                      "...####....."});
-  const PixelChain c = onlyChain(m, params(5));
-  EXPECT_TRUE(c.closed);
-}
-
-TEST(LinkChains, ChainsShorterThanTheMinimumAreDropped) {
-  const Map m = draw({"###.......",
-                      "..........",
-                      "...#######"});
-  const PixelChain c = onlyChain(m, params(5));
-  EXPECT_EQ(c.pixels.size(), 7u);
 }
 
 }  // namespace

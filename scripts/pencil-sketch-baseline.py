@@ -10,7 +10,15 @@ enlarging, as photic's resizePhotograph), runs
 cv2.pencilSketch(sigma_s=60, sigma_r=0.07, shade_factor=0.02) N times
 (default 5), writes the grey sketch to OUT.png and prints the median wall
 time. Needs python3-opencv (Debian), which scripts/install-deps.sh installs.
+
+Memory is set up as photic-render and photic-bench set it up
+(tuneAllocatorForLargeArrays: glibc's mmap threshold at 32 MiB, freed heap
+kept), so both time the same OpenCV call the same way: on the machines
+Photic is measured on, fresh pages cost ~2.6 ms per MiB, and with glibc's
+defaults every large buffer of pencilSketch is faulted in again on each
+call (2.5x slower at 2048 px). --plain-malloc keeps glibc's defaults.
 """
+import ctypes
 import argparse
 import math
 import statistics
@@ -19,6 +27,13 @@ import time
 
 import cv2
 import numpy as np
+
+
+def tune_allocator():
+    libc = ctypes.CDLL("libc.so.6")
+    M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3
+    libc.mallopt(M_MMAP_THRESHOLD, 32 << 20)
+    libc.mallopt(M_TRIM_THRESHOLD, 1 << 30)
 
 
 def read_over_white(path):
@@ -50,7 +65,10 @@ def main():
     parser.add_argument("out")
     parser.add_argument("--width", type=int)
     parser.add_argument("--runs", type=int, default=5)
+    parser.add_argument("--plain-malloc", action="store_true")
     args = parser.parse_args()
+    if not args.plain_malloc:
+        tune_allocator()
     if args.runs < 1 or (args.width is not None and args.width < 1):
         sys.exit("--runs and --width must be at least 1")
     image = resized(read_over_white(args.photo), args.width)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdlib>
+#include <memory>
 
 namespace photic::detail {
 
@@ -25,11 +26,11 @@ std::array<Step, 8> steps(int W) {
 // diagonally between them clear. Its two neighbours become diagonal
 // m-neighbours, so connectivity is kept, and a diagonal edge becomes an
 // 8-connected path (length √2 per step) instead of a 4-connected one
-// (length 2 per diagonal step, 41 % too long).
-void clearStaircaseCorners(std::vector<std::uint8_t>& on, int W) {
+// (length 2 per diagonal step, 41 % too long). `cells`: the framed
+// positions of the map's pixels, in raster order.
+void clearStaircaseCorners(std::vector<std::uint8_t>& on, int W, const std::vector<std::size_t>& cells) {
   const std::array<Step, 8> s = steps(W);
-  for (std::size_t q = std::size_t(2 * W); q + std::size_t(2 * W) < on.size(); ++q) {
-    if (!on[q]) continue;
+  for (std::size_t q : cells) {
     int four = 0, others = 0, first = -1, second = -1;
     for (int k = 0; k < 8; ++k) {
       const Step& st = s[std::size_t(k)];
@@ -86,11 +87,13 @@ bool nearAlongEdges(const std::vector<std::uint8_t>& on, const std::array<Step, 
 // (Chebyshev) whose midpoint m is clear, such that m would have e and t as
 // its only m-neighbours and t is not e's own edge within a few steps. That
 // joins the ends Canny leaves one pixel short of a junction or a sharp
-// corner, whatever their directions (frame of two pixels).
-void bridgeOnePixelGaps(std::vector<std::uint8_t>& on, int W) {
+// corner, whatever their directions (frame of two pixels). `cells` are the
+// map's pixels in raster order; the filled ones are appended to `filled`.
+void bridgeOnePixelGaps(std::vector<std::uint8_t>& on, int W, const std::vector<std::size_t>& cells,
+                        std::vector<std::size_t>& filled) {
   const std::array<Step, 8> s = steps(W);
   std::size_t nb[8];
-  for (std::size_t e = std::size_t(2 * W); e + std::size_t(2 * W) < on.size(); ++e) {
+  for (std::size_t e : cells) {
     if (!on[e] || mNeighbours(on, s, e, nb) != 1) continue;
     std::size_t best = 0, bestMid = 0;
     int bestD2 = 9;
@@ -110,7 +113,10 @@ void bridgeOnePixelGaps(std::vector<std::uint8_t>& on, int W) {
         bestMid = m;
         bestD2 = dx * dx + dy * dy;
       }
-    if (best != 0) on[bestMid] = 1;
+    if (best != 0) {
+      on[bestMid] = 1;
+      filled.push_back(bestMid);
+    }
   }
 }
 
@@ -120,26 +126,38 @@ PixelGraph buildGraph(const std::vector<std::uint8_t>& edge, int width, int heig
   // A frame of two background pixels spares the bounds tests.
   const int W = width + 4;
   std::vector<std::uint8_t> on(std::size_t(W) * std::size_t(height + 4), 0);
-  for (int y = 0; y < height; ++y)
+  std::vector<std::size_t> cells;  // framed positions of the edge pixels, raster order
+  for (int y = 0; y < height; ++y) {
+    const std::uint8_t* row = edge.data() + std::size_t(y) * std::size_t(width);
     for (int x = 0; x < width; ++x)
-      on[std::size_t(y + 2) * std::size_t(W) + std::size_t(x + 2)] =
-          edge[std::size_t(y) * std::size_t(width) + std::size_t(x)] != 0;
-  clearStaircaseCorners(on, W);
-  if (bridgeGaps) bridgeOnePixelGaps(on, W);
-  std::vector<int> id(on.size(), -1);
+      if (row[x]) {
+        cells.push_back(std::size_t(y + 2) * std::size_t(W) + std::size_t(x + 2));
+        on[cells.back()] = 1;
+      }
+  }
+  clearStaircaseCorners(on, W, cells);
+  std::vector<std::size_t> filled;
+  if (bridgeGaps) bridgeOnePixelGaps(on, W, cells, filled);
+  std::erase_if(cells, [&](std::size_t q) { return !on[q]; });
+  std::sort(filled.begin(), filled.end());
+  std::vector<std::size_t> kept(cells.size() + filled.size());
+  std::merge(cells.begin(), cells.end(), filled.begin(), filled.end(), kept.begin());
+
+  // Written at edge pixels only and read only where `on` is set, so it needs
+  // no filling.
+  std::unique_ptr<int[]> id(new int[on.size()]);
   PixelGraph g;
   g.width = width;
-  for (std::size_t q = 0; q < on.size(); ++q)
-    if (on[q]) {
-      id[q] = g.size();
-      g.pixel.push_back(int(q / std::size_t(W) - 2) * width + int(q % std::size_t(W) - 2));
-    }
+  g.pixel.reserve(kept.size());
+  for (std::size_t q : kept) {
+    id[q] = g.size();
+    g.pixel.push_back(int(q / std::size_t(W) - 2) * width + int(q % std::size_t(W) - 2));
+  }
   const std::array<Step, 8> s = steps(W);
   std::size_t nb[8];
-  g.start.reserve(g.pixel.size() + 1);
+  g.start.reserve(kept.size() + 1);
   g.start.push_back(0);
-  for (int p : g.pixel) {
-    const std::size_t q = std::size_t(p / width + 2) * std::size_t(W) + std::size_t(p % width + 2);
+  for (std::size_t q : kept) {
     for (int i = 0, n = mNeighbours(on, s, q, nb); i < n; ++i) g.neighbour.push_back(id[nb[i]]);
     g.start.push_back(int(g.neighbour.size()));
   }

@@ -107,7 +107,11 @@ RasterImage resizePhotograph(const RasterImage& image, int width) {
   detail::checkImage(image, "resizePhotograph");
   if (width < 1 || width > 65536)
     throw ParameterError("resizePhotograph: width must be in [1, 65536] (got " + std::to_string(width) + ")");
-  const int height = std::max(1, int(std::lround(double(image.height) * width / image.width)));
+  const double scaledHeight = std::max(1.0, std::round(double(image.height) * width / image.width));
+  if (scaledHeight * width > double(kMaxPhotographPixels))
+    throw ParameterError("resizePhotograph: " + std::to_string(width) +
+                         " px wide, the image would have more than 2^28 pixels");
+  const int height = int(scaledHeight);
   if (width == image.width && height == image.height) return image;
   const cv::Mat stored(image.height, image.width, CV_8UC4, const_cast<std::uint8_t*>(image.rgba.data()));
   cv::Mat resized;

@@ -18,7 +18,8 @@ struct Step {
   int offset, shared1, shared2;
 };
 std::array<Step, 8> steps(int W) {
-  return {{{-W, 0, 0}, {-W + 1, -W, 1}, {1, 0, 0}, {W + 1, 1, W}, {W, 0, 0}, {W - 1, W, -1}, {-1, 0, 0}, {-W - 1, -1, -W}}};
+  return {{{-W, 0, 0}, {-W + 1, -W, 1}, {1, 0, 0}, {W + 1, 1, W},
+           {W, 0, 0}, {W - 1, W, -1}, {-1, 0, 0}, {-W - 1, -1, -W}}};
 }
 
 // Clears the corner pixels of staircases, in raster order: a pixel whose
@@ -55,8 +56,8 @@ int mNeighbours(const std::vector<std::uint8_t>& on, const std::array<Step, 8>& 
   for (const Step& st : s) {
     const std::size_t r = std::size_t(std::ptrdiff_t(q) + st.offset);
     if (!on[r]) continue;
-    if (st.shared1 != 0 && (on[std::size_t(std::ptrdiff_t(q) + st.shared1)] || on[std::size_t(std::ptrdiff_t(q) + st.shared2)]))
-      continue;
+    const auto at = [&](int offset) { return on[std::size_t(std::ptrdiff_t(q) + offset)] != 0; };
+    if (st.shared1 != 0 && (at(st.shared1) || at(st.shared2))) continue;
     out[n++] = r;
   }
   return n;

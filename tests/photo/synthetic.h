@@ -56,7 +56,9 @@ inline void paintRectangle(RasterImage& image, double grey, Vec2 lo, Vec2 hi) {
 
 // The triangle a, b, c (either winding).
 inline void paintTriangle(RasterImage& image, double grey, Vec2 a, Vec2 b, Vec2 c) {
-  const auto side = [](Vec2 p, Vec2 q, double x, double y) { return (q.x - p.x) * (y - p.y) - (q.y - p.y) * (x - p.x); };
+  const auto side = [](Vec2 p, Vec2 q, double x, double y) {
+    return (q.x - p.x) * (y - p.y) - (q.y - p.y) * (x - p.x);
+  };
   paint(image, grey, [=](double x, double y) {
     const double s1 = side(a, b, x, y), s2 = side(b, c, x, y), s3 = side(c, a, x, y);
     return (s1 >= 0 && s2 >= 0 && s3 >= 0) || (s1 <= 0 && s2 <= 0 && s3 <= 0);

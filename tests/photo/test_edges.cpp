@@ -83,7 +83,8 @@ TEST(EdgeChains, TJunctionContinuesTheLongEdgeUnbroken) {
   ASSERT_EQ(chains.size(), 2u);
   int across = -1, down = -1;
   for (int i = 0; i < 2; ++i) {
-    const auto [minX, maxX] = std::minmax_element(chains[std::size_t(i)].points.begin(), chains[std::size_t(i)].points.end(),
+    const std::vector<Vec2>& points = chains[std::size_t(i)].points;
+    const auto [minX, maxX] = std::minmax_element(points.begin(), points.end(),
                                                   [](Vec2 a, Vec2 b) { return a.x < b.x; });
     if (maxX->x - minX->x > 300) across = i;
     else down = i;

@@ -42,7 +42,9 @@ LinkParameters params(int minChain = 3, bool gaps = false) {
   return p;
 }
 
-std::vector<PixelChain> link(const Map& m, const LinkParameters& p) { return linkEdgePixels(m.edge, m.width, m.height, p); }
+std::vector<PixelChain> link(const Map& m, const LinkParameters& p) {
+  return linkEdgePixels(m.edge, m.width, m.height, p);
+}
 
 // The map's one chain (a failure, and an empty chain, where there is not
 // exactly one).

@@ -165,7 +165,9 @@ TEST(ReadPhotograph, BadFilesThrowInputErrorNamingTheFile) {
   for (std::size_t i = 0; i < scene.rgba.size(); ++i)
     if (i % 4 != 3) rgb.push_back(scene.rgba[i]);
   writeImage(dir.path / "whole.jpg", scene.width, scene.height, 3, rgb);
-  for (const auto& [name, problem] : {std::pair{"whole.png", "truncated PNG file"}, {"whole.jpg", "damaged image data"}}) {
+  const std::pair<const char*, const char*> cuts[] = {{"whole.png", "truncated PNG file"},
+                                                      {"whole.jpg", "damaged image data"}};
+  for (const auto& [name, problem] : cuts) {
     std::ifstream in(dir.path / name, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     ASSERT_GT(bytes.size(), 1000u);
@@ -188,6 +190,7 @@ TEST(ResizePhotograph, KeepsTheAspectRatioAndFlatColour) {
   }
   EXPECT_EQ(resizePhotograph(flat, 300).rgba, flat.rgba);
   EXPECT_THROW(resizePhotograph(flat, 0), ParameterError);
+  EXPECT_THROW(resizePhotograph(photic::testing::flatImage(1, 60000, 0.5), 65536), ParameterError);  // 3.9e9 px
   EXPECT_THROW(resizePhotograph(RasterImage{}, 10), ParameterError);
 }
 

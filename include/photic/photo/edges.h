@@ -76,7 +76,8 @@ struct EdgeChain {
 // same order for any thread count. Order, by the traced pixels (before
 // smoothing): an open chain runs from its end first in raster order, a
 // closed one starts at its pixel first in raster order, and chains are
-// sorted lexicographically by their pixels' raster indices. Throws ParameterError for bad parameters or an inconsistent image
+// sorted lexicographically by their pixels' raster indices. Throws
+// ParameterError for bad parameters or an inconsistent image
 // (width or height < 1, rgba.size() != 4 · width · height).
 std::vector<EdgeChain> edgeChains(const RasterImage& image, const EdgeParameters& params = {});
 

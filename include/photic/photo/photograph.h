@@ -17,13 +17,15 @@ inline constexpr std::uint64_t kMaxPhotographPixels = std::uint64_t{1} << 28;
 // turned upright when the file says how it was taken (EXIF/TIFF Orientation).
 // Throws InputError with one line "<path>: <problem>" for a missing path, a
 // folder, an empty file, a file that is not an image OpenImageIO can read,
-// zero size, more than kMaxPhotographPixels, and damaged data (a decoder
-// error or warning, e.g. a truncated PNG or JPEG).
+// zero size, more than kMaxPhotographPixels, a PNG whose chunks run past
+// the end of the file, and damaged data (a decoder error or warning, e.g. a
+// JPEG cut short).
 RasterImage readPhotograph(const std::string& path);
 
 // The image scaled to `width` pixels wide, height in proportion (at least 1):
 // area averaging when shrinking, bicubic when enlarging (cv::resize). Throws
-// ParameterError for width < 1 or > 65536 or an inconsistent image.
+// ParameterError for width < 1 or > 65536, a result of more than
+// kMaxPhotographPixels, or an inconsistent image.
 RasterImage resizePhotograph(const RasterImage& image, int width);
 
 }  // namespace photic

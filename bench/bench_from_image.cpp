@@ -24,6 +24,7 @@
 #include "photic/photo/edges.h"
 #include "photic/photo/pencil_sketch.h"
 #include "photic/photo/photograph.h"
+#include "photic/scene/photo_drawing.h"
 
 using namespace photic;
 
@@ -102,6 +103,25 @@ void BM_from_image(benchmark::State& state, std::string source, int width) {
   state.counters["height"] = double(image.height);
 }
 
+// The whole photograph-to-pencil drawing (photic-render --from-image): edge
+// chains, DBSC bodies (taper, width 2.5 px at 1024), pencil HB on medium
+// paper, composed into a Drawing: what the issue compares with pencilSketch.
+void BM_from_image_pencil(benchmark::State& state, std::string source, int width) {
+  const RasterImage& image = photograph(source, width);
+  Scene scene;
+  scene.output.width = image.width;
+  scene.output.height = image.height;
+  scene.style.enabled = true;
+  scene.style.medium = Medium::Pencil;
+  std::size_t bodies = 0;
+  for (auto _ : state) {
+    const RenderResult r = drawPhotograph(image, scene, EdgeParameters{});
+    bodies = r.style ? r.style->bodies : 0;
+    benchmark::DoNotOptimize(r.drawing.layers.data());
+  }
+  state.counters["bodies"] = double(bodies);
+}
+
 void BM_pencil_sketch_baseline(benchmark::State& state, std::string source, int width) {
   const RasterImage& image = photograph(source, width);
   for (auto _ : state) {
@@ -117,6 +137,8 @@ const int registered = [] {
       const std::string label = "/" + std::to_string(width) + "/" + source;
       benchmark::RegisterBenchmark(("from_image" + label).c_str(), BM_from_image, source, width)
           ->Unit(benchmark::kMillisecond)->MinTime(0.3)->Repetitions(5)->ReportAggregatesOnly(true);
+      benchmark::RegisterBenchmark(("from_image_pencil" + label).c_str(), BM_from_image_pencil, source, width)
+          ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);
       // Seconds per call at 2048 px: one call per repetition.
       benchmark::RegisterBenchmark(("pencil_sketch_baseline" + label).c_str(), BM_pencil_sketch_baseline, source,
                                    width)

@@ -291,7 +291,9 @@ int drawFromImage(const Flags& f, CLI::App& app, const std::vector<Format>& form
   if (!app.count("--size")) scene.output.width = photo.width, scene.output.height = photo.height;
   applyFlags(f, app, scene);
   try {
-    validateScene(scene);
+    Scene check = scene;
+    if (check.mesh.path.empty()) check.mesh.path = f.fromImage;  // the photograph stands in for the mesh
+    validateScene(check);
   } catch (const ParameterError& e) {
     throw UsageError(e.what());
   }

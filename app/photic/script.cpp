@@ -330,7 +330,7 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
   } else if (c == "expect-bodies") {
     // expect-bodies none|some|N [media]: filled DBSC outlines in the view's
     // drawing; with "media", some layer must also carry a media image.
-    need(1, "expect-bodies none|some|N [media]");
+    if (w.size() != 2 && !(w.size() == 3 && w[2] == "media")) fail("usage: expect-bodies none|some|N [media]");
     std::size_t n = 0;
     bool media = false;
     if (view.render.result)
@@ -421,9 +421,9 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
     // Scrolls the side panel to a section's header (or its top or bottom), as the wheel would.
     if (w.size() < 2) fail("usage: scroll-panel top|bottom|SECTION");
     ui.scrollTo = rest(w);
-    const char* known[] = {"top", "bottom", "Tools", "Lines", "Strokes", "Lights", "Shading, geometry, export"};
+    const char* known[] = {"top", "bottom", "Tools", "Lines", "Strokes", "Style", "Lights", "Shading, geometry, export"};
     if (std::find(std::begin(known), std::end(known), ui.scrollTo) == std::end(known))
-      fail("scroll-panel: no section '" + ui.scrollTo + "' (Tools, Lines, Lights, Shading, geometry, export)");
+      fail("scroll-panel: no section '" + ui.scrollTo + "' (Tools, Lines, Strokes, Style, Lights, Shading, geometry, export)");
     actions_.push_back([] {});
   } else if (c == "expect-layout") {
     // The layout of the frame just drawn: everything reachable, inside the window, not over the model.

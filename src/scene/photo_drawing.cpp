@@ -20,7 +20,12 @@ double timedMs(F&& f) {
 }  // namespace
 
 RenderResult drawPhotograph(const RasterImage& photo, const Scene& scene, const EdgeParameters& edges) {
-  validateScene(scene);
+  {
+    // Everything but the mesh: a photograph stands in for it.
+    Scene check = scene;
+    if (check.mesh.path.empty()) check.mesh.path = "photograph";
+    validateScene(check);
+  }
   const int width = scene.output.width, height = scene.output.height;
   RenderResult result;
   std::vector<EdgeChain> chains;

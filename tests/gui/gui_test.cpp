@@ -427,7 +427,7 @@ TEST_F(Gui, LayoutFitsWithEveryLineType) {
   std::string script;
   for (photic::LineType t : photic::sceneLineTypes()) script += "lines " + photic::toString(t) + " on\n";
   script += "tool light\nclick 50% 45%\nselect-light 1\nexpect-layout\n";
-  for (const char* section : {"Strokes", "Lights", "Shading, geometry, export", "bottom", "top"})
+  for (const char* section : {"Strokes", "Style", "Lights", "Shading, geometry, export", "bottom", "top"})
     script += std::string("scroll-panel ") + section + "\nexpect-layout\n";
   script += "save " + path("scene.json") + "\n";
   const Outcome o = gui(script, "--size 1280x800 --stats " + quote(path("stats.json")));
@@ -438,7 +438,7 @@ TEST_F(Gui, LayoutFitsWithEveryLineType) {
   const auto& panel = layout["panel"];
   EXPECT_LE(double(panel["top"]) + double(panel["height"]), double(layout["status"]["top"]) + 0.5);
   EXPECT_GT(double(panel["scroll_max"]), 0) << "every type on: the panel must scroll";
-  ASSERT_EQ(panel["sections"].size(), 5u);
+  ASSERT_EQ(panel["sections"].size(), 6u);
   for (const auto& s : panel["sections"])
     EXPECT_LE(double(s["top"]) + double(s["height"]), double(panel["scroll_max"]) + double(panel["height"])) << s["name"];
   EXPECT_LE(double(layout["status"]["content_width"]), double(layout["status"]["width"]));
@@ -534,15 +534,16 @@ TEST_F(Gui, StrokesPanelRunsOnTheWorkerAndMatchesTheExport) {
 // scene renders the same bodies from photic-render.
 TEST_F(Gui, StylePanelDrawsBodiesAndMediaAndMatchesTheExport) {
   REQUIRE_XVFB();
-  const std::string script = "view 30 15\n"
+  const std::string script = "shading lambert\n"
+                             "view 30 15\n"
                              "style on\n"
-                             "wait-strokes\n"
-                             "expect-bodies some\n"
-                             "style width 4\n"
                              "wait-strokes\n"
                              "expect-bodies some\n"
                              "save " + path("ink.json") + "\n"
                              "screenshot " + path("ink.png") + "\n"
+                             "style width 4\n"
+                             "wait-strokes\n"
+                             "expect-bodies some\n"
                              "style medium pencil\n"
                              "style grade 6B\n"
                              "wait-strokes\n"
@@ -553,7 +554,10 @@ TEST_F(Gui, StylePanelDrawsBodiesAndMediaAndMatchesTheExport) {
                              "undo\n"
                              "undo\n"
                              "wait-strokes\n"
-                             "expect-bodies none\n";
+                             "expect-bodies none\n"
+                             "redo\n"
+                             "wait-strokes\n"
+                             "expect-bodies some\n";
   const Outcome o = gui(script, "--stats " + quote(path("stats.json")), "assets/meshes/spot.obj");
   ASSERT_EQ(o.code, 0) << o.err;
   const auto view = nlohmann::json::parse(readFile(path("stats.json")))["view"];
@@ -562,7 +566,7 @@ TEST_F(Gui, StylePanelDrawsBodiesAndMediaAndMatchesTheExport) {
                             "x" + std::to_string(h) + " -o " + quote(path("export.png")) + " -o " +
                             quote(path("export.svg")));
   ASSERT_EQ(cli.code, 0) << cli.err;
-  EXPECT_NE(readFile(path("export.svg")).find("<path d=\"M"), std::string::npos);
+  EXPECT_NE(readFile(path("export.svg")).find("fill-rule=\"nonzero\" stroke=\"none\" d=\"M "), std::string::npos);
   const photic::RasterImage shot = photic::readPng(path("ink.png"));
   const photic::RasterImage exported = photic::readPng(path("export.png"));
   const auto [differing, covered] = compareViewWithExport(shot, x, y, exported, 200);

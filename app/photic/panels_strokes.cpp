@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "photic/core/error.h"
+#include "enum_combo.h"
 #include "ui.h"
 
 namespace photic::gui {
@@ -40,19 +41,6 @@ std::vector<int> parseLevels(const std::string& text) {
   return out;  // validated (K >= 1, not empty) by the commit's render
 }
 
-// A combo over a name table: returns true when the choice changed.
-template <class Enum>
-bool enumCombo(const char* label, Enum& value, std::initializer_list<Enum> values) {
-  bool changed = false;
-  ImGui::SetNextItemWidth(150);
-  if (ImGui::BeginCombo(label, toString(value).c_str())) {
-    for (Enum v : values)
-      if (ImGui::Selectable(toString(v).c_str(), v == value)) changed = v != value, value = v;
-    ImGui::EndCombo();
-  }
-  return changed;
-}
-
 }  // namespace
 
 void drawStrokesSection(Ui& ui, AppState& state) {
@@ -72,15 +60,15 @@ void drawStrokesSection(Ui& ui, AppState& state) {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("the visible lines cut into perceptual strokes (normalized cuts), fitted with overshoot");
   if (current.parameters.enabled) {
-    if (enumCombo("segmentation", p.segmentation, {Segmentation::NormalizedCuts, Segmentation::CurvatureBreaks}))
+    if (enumCombo<Segmentation>("segmentation", p.segmentation, {Segmentation::NormalizedCuts, Segmentation::CurvatureBreaks}))
       name = "Strokes segmentation";
     if (p.segmentation == Segmentation::NormalizedCuts) {
-      if (enumCombo("affinity", p.affinity.measure, {AffinityMeasure::CircularArc, AffinityMeasure::Figure8}))
+      if (enumCombo<AffinityMeasure>("affinity", p.affinity.measure, {AffinityMeasure::CircularArc, AffinityMeasure::Figure8}))
         name = "Strokes affinity";
       slider("sigma (px)", p.affinity.sigma, 2, 32, "%.1f");
       if (p.affinity.measure == AffinityMeasure::Figure8) slider("alpha", p.affinity.alpha, 0, 8, "%.2f");
       slider("radius (px)", p.affinity.radius, 4, 96, "%.0f");
-      if (enumCombo("discretization", p.discretization, {Discretization::Rotation, Discretization::KMeans}))
+      if (enumCombo<Discretization>("discretization", p.discretization, {Discretization::Rotation, Discretization::KMeans}))
         name = "Strokes discretization";
       static char levels[128];
       const std::string shown = levelsText(p.levels);
@@ -107,7 +95,7 @@ void drawStrokesSection(Ui& ui, AppState& state) {
     int seed = int(p.seed);
     ImGui::SetNextItemWidth(150);
     if (ImGui::InputInt("seed", &seed) && seed >= 0) p.seed = std::uint64_t(seed), name = "Strokes seed";
-    if (enumCombo("order", p.order, {StrokeOrder::Segmentation, StrokeOrder::Depth, StrokeOrder::Length}))
+    if (enumCombo<StrokeOrder>("order", p.order, {StrokeOrder::Segmentation, StrokeOrder::Depth, StrokeOrder::Length}))
       name = "Stroke order";
     if (ImGui::Checkbox("colour strokes", &p.colorByStroke)) name = "Colour strokes";
     if (ImGui::Checkbox("a layer per line type", &next.layerPerType)) name = "Stroke layers per type";

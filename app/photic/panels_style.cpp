@@ -10,23 +10,12 @@
 
 #include "photic/dbsc/fit.h"
 #include "photic/scene/styled.h"
+#include "enum_combo.h"
 #include "ui.h"
 
 namespace photic::gui {
 
 namespace {
-
-template <class Enum>
-bool enumCombo(const char* label, Enum& value, const std::vector<Enum>& values) {
-  bool changed = false;
-  ImGui::SetNextItemWidth(150);
-  if (ImGui::BeginCombo(label, toString(value).c_str())) {
-    for (Enum v : values)
-      if (ImGui::Selectable(toString(v).c_str(), v == value)) changed = v != value, value = v;
-    ImGui::EndCombo();
-  }
-  return changed;
-}
 
 std::vector<Medium> allMedia() {
   return {Medium::Ink, Medium::DryBrush, Medium::WetBrush, Medium::ThickBrush, Medium::Charcoal, Medium::Pencil};
@@ -148,7 +137,7 @@ void drawStyleSection(Ui& ui, AppState& state) {
     if (t.taper.enabled) {
       slider("taper start (px)", t.taper.startLength, 0, 60, "%.0f");
       slider("taper end (px)", t.taper.endLength, 0, 60, "%.0f");
-      if (enumCombo("taper shape", t.taper.shape, {TaperShape::Linear, TaperShape::Smooth, TaperShape::Power}))
+      if (enumCombo<TaperShape>("taper shape", t.taper.shape, {TaperShape::Linear, TaperShape::Smooth, TaperShape::Power}))
         name = "Taper shape";
     }
     if (t.depth.enabled) slider("near factor", t.depth.maxFactor, 0, 4, "%.2f"), slider("far factor", t.depth.minFactor, 0, 4, "%.2f");
@@ -169,7 +158,7 @@ void drawStyleSection(Ui& ui, AppState& state) {
       slider("dash (px)", next.modifiers.dash.pattern[0].dash, 0.5f, 40, "%.1f");
       slider("gap (px)", next.modifiers.dash.pattern[0].gap, 0.5f, 40, "%.1f");
     }
-    if (enumCombo("caps", next.modifiers.cap, {CapStyle::Round, CapStyle::Butt, CapStyle::Square})) name = "Caps";
+    if (enumCombo<CapStyle>("caps", next.modifiers.cap, {CapStyle::Round, CapStyle::Butt, CapStyle::Square})) name = "Caps";
     if (ImGui::Checkbox("media in SVG", &next.mediaInSvg)) name = "Media in SVG";
     int seed = int(next.seed);
     ImGui::SetNextItemWidth(150);

@@ -2,22 +2,13 @@
 
 #include <chrono>
 
+#include "timing.h"
+
 #include "photic/photo/photograph.h"
 #include "photic/scene/frame.h"
 #include "photic/scene/styled.h"
 
 namespace photic {
-
-namespace {
-
-template <class F>
-double timedMs(F&& f) {
-  const auto start = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
 
 RenderResult drawPhotograph(const RasterImage& photo, const Scene& scene, const EdgeParameters& edges) {
   {
@@ -29,7 +20,7 @@ RenderResult drawPhotograph(const RasterImage& photo, const Scene& scene, const 
   const int width = scene.output.width, height = scene.output.height;
   RenderResult result;
   std::vector<EdgeChain> chains;
-  result.addTiming("edges", timedMs([&] {
+  result.addTiming("edges", detail::timedMs([&] {
     const RasterImage sized = photo.width == width && photo.height == height ? photo : resizePhotograph(photo, width);
     chains = edgeChains(sized, edges);
     // resizePhotograph keeps the aspect: map onto the output's height too.
@@ -66,7 +57,7 @@ RenderResult drawPhotograph(const RasterImage& photo, const Scene& scene, const 
   for (LineTypeSettings& t : drawn.lines) t.enabled = false;
   if (scene.strokes.parameters.enabled) {
     StrokeStats stats;
-    result.addTiming("strokes", timedMs([&] {
+    result.addTiming("strokes", detail::timedMs([&] {
       *set = sketchStrokes(inputs, scene.strokes.parameters, width, &stats);
     }));
     result.strokes = stats;
@@ -92,18 +83,18 @@ RenderResult drawPhotograph(const RasterImage& photo, const Scene& scene, const 
   frame->strokes = set;
 
   StyleStats stats;
-  result.addTiming("style", timedMs([&] { frame->styled = std::make_shared<const StyledFrame>(styleFrame(*frame, drawn)); }));
+  result.addTiming("style", detail::timedMs([&] { frame->styled = std::make_shared<const StyledFrame>(styleFrame(*frame, drawn)); }));
   stats = frame->styled->stats;
   if (hasMedia(*frame->styled, drawn)) {
     std::optional<RasterImage> tile;
     if (!drawn.style.paper.image.empty()) tile = readPhotograph(drawn.style.paper.image);
-    result.addTiming("media", timedMs([&] {
+    result.addTiming("media", detail::timedMs([&] {
       frame->media = std::make_shared<const MediaLayers>(
           renderMediaLayers(*frame->styled, *frame, drawn, tile ? &*tile : nullptr, &stats));
     }));
   }
   result.style = stats;
-  result.addTiming("projection", timedMs([&] { result.drawing = composeDrawing(*frame, drawn); }));
+  result.addTiming("projection", detail::timedMs([&] { result.drawing = composeDrawing(*frame, drawn); }));
   result.frame = std::move(frame);
   return result;
 }

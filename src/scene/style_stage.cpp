@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "timing.h"
+
 #include "photic/core/error.h"
 #include "photic/output/writers.h"
 #include "photic/render/shading.h"
@@ -53,17 +55,6 @@ StyleResult runStyle(const Frame& frame, const Scene& scene, const Geometry& geo
 
 namespace photic::detail {
 
-namespace {
-
-template <class F>
-double timedMs(F&& f) {
-  const auto start = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
-
 void StyleStage::run(Frame& frame, const Scene& scene, const Geometry& geometry, const Camera& camera,
                      std::uint64_t geometryGeneration, RenderResult& result,
                      const std::function<void(const std::string&)>& cached) {
@@ -73,7 +64,7 @@ void StyleStage::run(Frame& frame, const Scene& scene, const Geometry& geometry,
     if (brightnessKey_ == key) {
       cached("brightness");
     } else {
-      result.addTiming("brightness", timedMs([&] {
+      result.addTiming("brightness", detail::timedMs([&] {
         brightness_ = std::make_shared<const std::vector<float>>(
             surfaceBrightness(geometry, camera, width, height, scene.lights.main));
       }));
@@ -87,7 +78,7 @@ void StyleStage::run(Frame& frame, const Scene& scene, const Geometry& geometry,
     cached("style");
   } else {
     styleKey_.reset();
-    result.addTiming("style", timedMs([&] { styled_ = std::make_shared<const StyledFrame>(styleFrame(frame, scene)); }));
+    result.addTiming("style", detail::timedMs([&] { styled_ = std::make_shared<const StyledFrame>(styleFrame(frame, scene)); }));
     styleKey_ = key;
   }
   frame.styled = styled_;
@@ -101,7 +92,7 @@ void StyleStage::run(Frame& frame, const Scene& scene, const Geometry& geometry,
       cached("media");
     } else {
       mediaKey_.reset();
-      result.addTiming("media", timedMs([&] {
+      result.addTiming("media", detail::timedMs([&] {
         const std::optional<RasterImage> tile = paperTile(scene.style);
         media_ = std::make_shared<const MediaLayers>(
             renderMediaLayers(*styled_, frame, scene, tile ? &*tile : nullptr, &mediaStats_));

@@ -75,4 +75,38 @@ class BackgroundJob {
   std::optional<Outcome> outcome_;
 };
 
+// A background job whose runs are for a key (what the run computes from):
+// the view's workers (strokes_job.h, style_job.h) start a run only for a key
+// they are not already running, and drop its outcome once collected.
+template <class Key, class Outcome>
+class KeyedJob {
+ public:
+  KeyedJob() = default;
+  KeyedJob(const KeyedJob&) = delete;
+  KeyedJob& operator=(const KeyedJob&) = delete;
+  ~KeyedJob() { stop(); }
+
+  bool running() const { return job_.running(); }
+  const std::optional<Key>& startedKey() const { return started_; }
+  double progress() const { return job_.progress(); }
+  void cancel() { job_.cancel(); }
+  // The outcome of a finished run, once. Empty while it runs.
+  std::optional<Outcome> poll() { return job_.poll(); }
+  void stop() {
+    if (job_.stop()) started_.reset();
+  }
+
+ protected:
+  // Stops a run that runs and starts work() for `key`.
+  void launch(Key key, std::function<Outcome()> work) {
+    stop();
+    started_ = std::move(key);
+    job_.start(std::move(work));
+  }
+  BackgroundJob<Outcome> job_;
+
+ private:
+  std::optional<Key> started_;
+};
+
 }  // namespace photic::gui

@@ -2,12 +2,9 @@
 
 namespace photic::gui {
 
-StrokesJob::~StrokesJob() { stop(); }
-
 void StrokesJob::start(std::shared_ptr<const Frame> frame, const StrokeParameters& parameters, int width) {
-  stop();
-  started_ = strokesKey(*frame, parameters);
-  job_.start([this, frame = std::move(frame), parameters, width, key = *started_] {
+  Key key = strokesKey(*frame, parameters);
+  launch(key, [this, frame = std::move(frame), parameters, width, key] {
     Outcome out;
     out.key = key;
     try {
@@ -26,12 +23,6 @@ void StrokesJob::start(std::shared_ptr<const Frame> frame, const StrokeParameter
     }
     return out;
   });
-}
-
-std::optional<StrokesJob::Outcome> StrokesJob::poll() { return job_.poll(); }
-
-void StrokesJob::stop() {
-  if (job_.stop()) started_.reset();
 }
 
 }  // namespace photic::gui

@@ -13,37 +13,22 @@
 
 namespace photic::gui {
 
-class StrokesJob {
+struct StrokesJobOutcome {
+  StrokesKey key;
+  std::shared_ptr<const StrokeSet> strokes;  // null when cancelled or failed
+  StrokeStats stats;
+  std::string error;
+  bool cancelled = false;
+};
+
+// What a run is for (scene/frame.h): the stroked pieces, size and parameters.
+class StrokesJob : public KeyedJob<StrokesKey, StrokesJobOutcome> {
  public:
-  // What a run is for (scene/frame.h): the stroked pieces, size and parameters.
   using Key = StrokesKey;
-
-  struct Outcome {
-    Key key;
-    std::shared_ptr<const StrokeSet> strokes;  // null when cancelled or failed
-    StrokeStats stats;
-    std::string error;
-    bool cancelled = false;
-  };
-
-  StrokesJob() = default;
-  StrokesJob(const StrokesJob&) = delete;
-  StrokesJob& operator=(const StrokesJob&) = delete;
-  ~StrokesJob();
+  using Outcome = StrokesJobOutcome;
 
   // Starts a run (stopping one that runs); the frame is kept alive until done.
   void start(std::shared_ptr<const Frame> frame, const StrokeParameters& parameters, int width);
-  bool running() const { return job_.running(); }
-  const std::optional<Key>& startedKey() const { return started_; }
-  double progress() const { return job_.progress(); }
-  void cancel() { job_.cancel(); }
-  // The outcome of a finished run, once. Empty while it runs.
-  std::optional<Outcome> poll();
-  void stop();
-
- private:
-  BackgroundJob<Outcome> job_;
-  std::optional<Key> started_;
 };
 
 }  // namespace photic::gui

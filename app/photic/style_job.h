@@ -16,41 +16,30 @@
 
 namespace photic::gui {
 
-class StyleJob {
+// What a run is for: the frame's inputs (styleKey) and every scene field the
+// look reads (media colours, paper, overrides).
+struct StyleJobKey {
+  StyleKey style;
+  SceneStyle look;
+  SceneStrokes strokes;
+  std::array<LineTypeSettings, kLineTypeCount> lines;
+  bool operator==(const StyleJobKey&) const = default;
+};
+
+struct StyleJobOutcome {
+  StyleJobKey key;
+  StyleResult result;  // styled null when it failed
+  std::string error;
+};
+
+class StyleJob : public KeyedJob<StyleJobKey, StyleJobOutcome> {
  public:
-  // What a run is for: the frame's inputs (styleKey) and every scene field
-  // the look reads (media colours, paper, overrides).
-  struct Key {
-    StyleKey style;
-    SceneStyle look;
-    SceneStrokes strokes;
-    std::array<LineTypeSettings, kLineTypeCount> lines;
-    bool operator==(const Key&) const = default;
-  };
+  using Key = StyleJobKey;
+  using Outcome = StyleJobOutcome;
   static Key keyOf(const Frame& frame, const Scene& scene);
-
-  struct Outcome {
-    Key key;
-    StyleResult result;  // styled null when it failed
-    std::string error;
-  };
-
-  StyleJob() = default;
-  StyleJob(const StyleJob&) = delete;
-  StyleJob& operator=(const StyleJob&) = delete;
-  ~StyleJob();
 
   // Starts a run (stopping one that runs); the frame and geometry are kept alive until done.
   void start(std::shared_ptr<const Frame> frame, const Scene& scene, std::shared_ptr<const Geometry> geometry);
-  bool running() const { return job_.running(); }
-  const std::optional<Key>& startedKey() const { return started_; }
-  // The outcome of a finished run, once. Empty while it runs.
-  std::optional<Outcome> poll();
-  void stop();
-
- private:
-  BackgroundJob<Outcome> job_;
-  std::optional<Key> started_;
 };
 
 }  // namespace photic::gui

@@ -164,12 +164,13 @@ void saveDocument(Document& document, const ViewState& view, const std::string& 
 void exportDrawing(const Document& document, const ViewState& view, const std::string& path) {
   requireDocument(document);
   const std::string ext = lowerExtension(path);
-  if (ext != ".svg" && ext != ".png")
-    throw ParameterError(path + ": unknown export format '" + ext + "' (expected .svg or .png)");
+  if (ext != ".svg" && ext != ".png" && ext != ".pdf")
+    throw ParameterError(path + ": unknown export format '" + ext + "' (expected .svg, .png or .pdf)");
   // Exactly what a saved file gives photic-render: the JSON round trip.
   const Scene scene = fromJson(toJson(currentScene(document, view)), path);
   const RenderResult result = document.session->render(scene);
   if (ext == ".svg") writeSvg(result.drawing, path);
+  else if (ext == ".pdf") writePdf(result.drawing, path, kDefaultPdfDpi, scene.output.background);
   else writePng(result.drawing, path, scene.output.background);
 }
 

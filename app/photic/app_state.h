@@ -172,7 +172,8 @@ void openDocument(AppState& state, const std::string& path);
 void saveDocument(Document& document, const ViewState& view, const std::string& path);
 // The exported drawing is the pipeline's on the scene as saved (a JSON round
 // trip of the current scene, its own output size): byte-identical to
-// `photic-render SAVED.json -o PATH`. The extension picks SVG or PNG.
+// `photic-render SAVED.json -o PATH`. The extension picks SVG, PNG or PDF
+// (at 96 dpi, photic-render's default).
 void exportDrawing(const Document& document, const ViewState& view, const std::string& path);
 
 // ---- edits (each one undoable command) ---------------------------------------

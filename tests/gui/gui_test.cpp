@@ -571,6 +571,18 @@ TEST_F(Gui, StylePanelDrawsBodiesAndMediaAndMatchesTheExport) {
   const photic::RasterImage exported = photic::readPng(path("export.png"));
   const auto [differing, covered] = compareViewWithExport(shot, x, y, exported, 200);
   std::printf("style view %dx%d: %d inked pixels in the export, %d differ from the view\n", w, h, covered, differing);
+  // The bodies themselves are in the view: where the export is ink-dark,
+  // so is the view (the shading alone never is).
+  int dark = 0, shown = 0;
+  for (int j = 0; j < exported.height; ++j)
+    for (int i = 0; i < exported.width; ++i)
+      if (exported.rgba[(std::size_t(j) * exported.width + i) * 4] < 60) {
+        ++dark;
+        if (shot.rgba[(std::size_t(y + j) * shot.width + x + i) * 4] < 120) ++shown;
+      }
+  std::printf("%d ink-dark pixels in the export, %d of them dark in the view\n", dark, shown);
+  EXPECT_GT(dark, 200);
+  EXPECT_GT(shown, dark * 9 / 10);
   EXPECT_GT(covered, w * h / 200);
   EXPECT_LT(differing, w * h / 50) << differing << " of " << w * h << " pixels differ";
 }

@@ -449,6 +449,16 @@ std::vector<MarkerPlacement> ViewportRenderer::drawOverlay(const Document& docum
     list->AddText(nullptr, 0.f, ImVec2(float(rect.x + 12), float(rect.y + rect.height) - size.y - 12),
                   IM_COL32(170, 40, 30, 255), hint->c_str(), nullptr, wrap);
   }
+  // The brush cursor (docs/style.md): with the style on and the orbit tool,
+  // a circle of the bodies' base width at the drawing's scale follows the
+  // pointer, so the line weight can be judged against the model.
+  const SceneStyle& style = document.scene().style;
+  if (style.enabled && tools.tool == Tool::Orbit && hoverPixel.x >= 0) {
+    const double diameter = style.thickness.constant.width * view.viewport.width / 1024.0;
+    const float r = float(std::max(1.0, diameter / 2 / s));
+    list->AddCircle(toWindow(hoverPixel), r, IM_COL32(30, 30, 30, 200), 0, 1.0f);
+    list->AddCircle(toWindow(hoverPixel), r + 3, IM_COL32(255, 255, 255, 160), 0, 1.0f);
+  }
   list->PopClipRect();
   return placed;
 }

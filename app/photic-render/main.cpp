@@ -27,8 +27,7 @@
 #include "parse.h"
 #include "stroke_flags.h"
 #include "style_flags.h"
-#include "photic/photo/photograph.h"
-#include "photic/scene/photo_drawing.h"
+#include "render_flags.h"
 
 namespace fs = std::filesystem;
 using namespace photic;
@@ -69,18 +68,6 @@ on its front side, and stored in the scene like any other light.
 
 Exit codes: 0 success, 1 bad input file, 2 bad usage. See docs/cli.md.)";
 
-struct Flags {
-  std::string input;
-  std::vector<std::string> outputs;
-  std::string size, view, eye, target, up, fov, ortho, lines, pelThreshold, smooth, background, stats, saveScene;
-  std::string shading, isophoteLevels, smoothCurvatures, contoursOnCreases, dpi;
-  std::vector<std::string> lights, trims, thresholds, optimizeLights;
-  bool hidden = false, rejectNonManifold = false, noWeld = false, compare = false;
-  int threads = 0;
-  StrokeFlags strokes;
-  StyleFlags style;
-  std::string fromImage, edgeBlur, edgeThresholds, minChain;
-};
 
 StrengthThreshold strengthThreshold(const std::string& text, const std::string& flag) {
   StrengthThreshold t;
@@ -108,6 +95,10 @@ std::string lineTypeHelp() {
   }
   return "\nLine types (--lines, --trim, --threshold):\n  " + names + "\nTrims:\n" + trims;
 }
+
+}  // namespace
+
+namespace photic::cli {
 
 void applyFlags(const Flags& f, CLI::App& app, Scene& scene) {
   auto given = [&](const char* name) { return app.count(name) > 0; };
@@ -240,8 +231,6 @@ void checkOutputFolder(const std::string& path) {
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory");
 }
 
-enum class Format { Svg, Png, Pdf };
-
 void warn(const std::string& message) { std::cerr << kProgram << ": warning: " << oneLine(message) << "\n"; }
 
 // Every -o, then --save-scene and --stats: each written atomically.
@@ -266,43 +255,9 @@ void writeOutputs(const Flags& f, const std::vector<Format>& formats, double dpi
   }
 }
 
-// --from-image: a photograph's edges as DBSC strokes in a medium
-// (photo_drawing.h); the scene (INPUT, if given) supplies strokes and style.
-EdgeParameters edgeParameters(const Flags& f, CLI::App& app) {
-  EdgeParameters e;
-  if (app.count("--edge-blur")) e.blurSigma = within(f.edgeBlur, "--edge-blur", 0, 100);
-  if (app.count("--edge-thresholds")) {
-    const auto v = numbers(f.edgeThresholds, "--edge-thresholds", 2, 2, "LOW,HIGH");
-    checked("--edge-thresholds", 0, v[0] >= 0 && v[0] <= v[1] && v[1] <= 10,
-            ("0 <= LOW <= HIGH <= 10 (got " + f.edgeThresholds + ")").c_str());
-    e.lowThreshold = v[0], e.highThreshold = v[1];
-  }
-  if (app.count("--min-chain")) e.minChainPixels = wholeNumber(f.minChain, "--min-chain", 1, 100000);
-  return e;
-}
+}  // namespace photic::cli
 
-int drawFromImage(const Flags& f, CLI::App& app, const std::vector<Format>& formats, double dpi) {
-  const EdgeParameters edges = edgeParameters(f, app);
-  const RasterImage photo = readPhotograph(f.fromImage);
-  Scene scene;
-  if (!f.input.empty()) scene = loadScene(f.input);
-  if (!scene.style.enabled && !app.count("--medium")) scene.style.medium = Medium::Pencil;
-  scene.style.enabled = true;
-  if (!app.count("--size")) scene.output.width = photo.width, scene.output.height = photo.height;
-  applyFlags(f, app, scene);
-  try {
-    Scene check = scene;
-    if (check.mesh.path.empty()) check.mesh.path = f.fromImage;  // the photograph stands in for the mesh
-    validateScene(check);
-  } catch (const ParameterError& e) {
-    throw UsageError(e.what());
-  }
-  RenderResult result = drawPhotograph(photo, scene, edges);
-  if (result.style && result.style->bodies == 0)
-    warn(f.fromImage + ": no edges found; try lower --edge-thresholds or a smaller --edge-blur");
-  writeOutputs(f, formats, dpi, scene, result);
-  return 0;
-}
+namespace {
 
 int run(int argc, char** argv) {
   CLI::App app{"Draws Photic Extremum Lines and contours of a 3D mesh as SVG, PNG and PDF."};

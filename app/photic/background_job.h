@@ -7,6 +7,8 @@
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 namespace photic::gui {
@@ -74,6 +76,19 @@ class BackgroundJob {
   std::mutex mutex_;
   std::optional<Outcome> outcome_;
 };
+
+// Runs f on a worker; an exception becomes its message in `error` (the
+// outcome's), so a failed run reports instead of ending the thread.
+template <class F>
+void catchInto(std::string& error, F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    error = e.what();
+  } catch (...) {
+    error = "unexpected internal error";
+  }
+}
 
 // A background job whose runs are for a key (what the run computes from):
 // the view's workers (strokes_job.h, style_job.h) start a run only for a key

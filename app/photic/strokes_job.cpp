@@ -7,7 +7,7 @@ void StrokesJob::start(std::shared_ptr<const Frame> frame, const StrokeParameter
   launch(key, [this, frame = std::move(frame), parameters, width, key] {
     Outcome out;
     out.key = key;
-    try {
+    catchInto(out.error, [&] {
       const std::function<bool(double)> progress = [this](double f) {
         job_.setProgress(f);
         return !job_.cancelled();
@@ -16,11 +16,7 @@ void StrokesJob::start(std::shared_ptr<const Frame> frame, const StrokeParameter
           sketchStrokes(strokeInputs(*frame, parameters), parameters, width, &out.stats, &progress));
       out.cancelled = job_.cancelled();
       if (!out.cancelled) out.strokes = std::move(set);
-    } catch (const std::exception& e) {
-      out.error = e.what();
-    } catch (...) {
-      out.error = "unexpected internal error";
-    }
+    });
     return out;
   });
 }

@@ -11,13 +11,7 @@ void StyleJob::start(std::shared_ptr<const Frame> frame, const Scene& scene, std
   launch(key, [frame = std::move(frame), scene, geometry = std::move(geometry), key] {
     Outcome out;
     out.key = key;
-    try {
-      out.result = runStyle(*frame, scene, *geometry);
-    } catch (const std::exception& e) {
-      out.error = e.what();
-    } catch (...) {
-      out.error = "unexpected internal error";
-    }
+    catchInto(out.error, [&] { out.result = runStyle(*frame, scene, *geometry); });
     return out;
   });
 }

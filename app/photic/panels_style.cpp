@@ -52,7 +52,7 @@ void refreshSwatch(Swatch& swatch, const SceneStyle& style) {
     for (const StrokeBody& b : bodies) {
       MediaStroke m;
       m.curve = fitDiskBSpline(b.points, b.radii, b.closed, style.tolerance);
-      m.medium = style.medium == Medium::Ink ? Medium::Ink : style.medium;
+      m.medium = style.medium;
       m.grade = style.grade;
       m.pressure = style.pressure;
       strokes.push_back(std::move(m));

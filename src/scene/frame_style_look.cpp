@@ -20,30 +20,42 @@ struct ShapeLook {
   StrokeLook look;
 };
 
-// Per body of the layer, in order. Plain lines: the type's visible colour,
-// faded by strength where the type asks; strokes: strokes.style's colour (or
-// a hue per stroke with colour by stroke) at the strokes' opacity; then the
-// overrides' colour and opacity.
-std::vector<ShapeLook> shapeLooks(const StyledLayer& layer, const Frame& frame, const Scene& scene) {
+// What every layer's looks read from the frame, worked out once per compose:
+// each fading type's reference strength, and with colour by stroke the hue
+// index of every stroke (first rounds of shown strokes counted in the order
+// strokeLayers draws them, so the outlines keep the polylines' hues; a
+// stroke's later rounds share its first's).
+struct LookContext {
   std::map<LineType, double> reference;
-  for (const FrameLines& fl : frame.lines)
-    if (scene.lineType(fl.type).fadeByStrength) reference[fl.type] = detail::fadeReference(*fl.lines);
-  std::vector<ShapeLook> out;
-  out.reserve(layer.strokes.size());
-  // Colour by stroke: the hue index counts first rounds of shown strokes in
-  // the order strokeLayers draws them, so the outlines keep the polylines'
-  // hues; a stroke's later rounds share its first's.
   std::vector<std::size_t> hue;
+};
+
+LookContext lookContext(const Frame& frame, const Scene& scene) {
+  LookContext c;
+  for (const FrameLines& fl : frame.lines)
+    if (scene.lineType(fl.type).fadeByStrength) c.reference[fl.type] = detail::fadeReference(*fl.lines);
   if (scene.strokes.parameters.colorByStroke && frame.strokes) {
     const auto& all = frame.strokes->strokes;
-    hue.resize(all.size());
+    c.hue.resize(all.size());
     std::size_t drawn = 0;
     for (std::size_t i = 0; i < all.size(); ++i) {
       if (detail::levelHidden(scene.strokes, all[i].level)) continue;
       if (all[i].round == 0) ++drawn;
-      hue[i] = drawn == 0 ? 0 : drawn - 1;
+      c.hue[i] = drawn == 0 ? 0 : drawn - 1;
     }
   }
+  return c;
+}
+
+// Per body of the layer, in order. Plain lines: the type's visible colour,
+// faded by strength where the type asks; strokes: strokes.style's colour (or
+// a hue per stroke with colour by stroke) at the strokes' opacity; then the
+// overrides' colour and opacity.
+std::vector<ShapeLook> shapeLooks(const StyledLayer& layer, const LookContext& context, const Scene& scene) {
+  const auto& reference = context.reference;
+  const auto& hue = context.hue;
+  std::vector<ShapeLook> out;
+  out.reserve(layer.strokes.size());
   for (const StyledStroke& s : layer.strokes) {
     ShapeLook l;
     l.look = strokeLook(scene.style, s.type, s.level);
@@ -98,8 +110,9 @@ MediaLayers renderMediaLayers(const StyledFrame& styled, const Frame& frame, con
   options.seed = style.seed;
   options.jitter = style.jitter;
   std::size_t marks = 0;
+  const LookContext context = lookContext(frame, scene);
   for (const StyledLayer& layer : styled.layers) {
-    const std::vector<ShapeLook> looks = shapeLooks(layer, frame, scene);
+    const std::vector<ShapeLook> looks = shapeLooks(layer, context, scene);
     if (std::none_of(looks.begin(), looks.end(), [](const ShapeLook& l) { return l.look.medium != Medium::Ink; }))
       continue;
     std::vector<MediaStroke> strokes;
@@ -127,12 +140,13 @@ MediaLayers renderMediaLayers(const StyledFrame& styled, const Frame& frame, con
 
 void detail::applyStyledLayers(Drawing& drawing, const Frame& frame, const Scene& scene) {
   if (!frame.styled) return;
+  const LookContext context = lookContext(frame, scene);
   for (const StyledLayer& styled : frame.styled->layers) {
     auto layer = std::find_if(drawing.layers.begin(), drawing.layers.end(),
                               [&](const DrawingLayer& l) { return l.name == styled.name; });
     if (layer == drawing.layers.end()) continue;
     layer->polylines.clear();
-    const std::vector<ShapeLook> looks = shapeLooks(styled, frame, scene);
+    const std::vector<ShapeLook> looks = shapeLooks(styled, context, scene);
     layer->shapes.reserve(styled.strokes.size());
     for (std::size_t i = 0; i < styled.strokes.size(); ++i)
       layer->shapes.push_back({styled.strokes[i].outline, std::clamp(looks[i].opacity, 0.0, 1.0), looks[i].color});

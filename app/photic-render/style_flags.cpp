@@ -12,7 +12,7 @@ const std::vector<StyleFlagInfo>& styleFlagTable() {
       {"--medium", &F::medium, "ink (default), dry-brush, wet-brush, thick-brush, charcoal or pencil"},
       {"--grade", &F::grade, "pencil grade 9H ... H, F, HB (default), B ... 8B"},
       {"--pressure", &F::pressure, "pencil and charcoal pressure, dry brush paint load, 0..1 (default 1)"},
-      {"--paper", &F::paper, "smooth, medium (default), rough, or a paper tile image (.png)"},
+      {"--paper", &F::paper, "smooth, medium (default), rough, or a paper tile image (.png, .jpg)"},
       {"--paper-roughness", &F::paperRoughness, "roughness of an image paper, 0..1 (default 1)"},
       {"--jitter", &F::jitter, "pencil d_rnd: stroke points shown displaced up to this, px at 1024 (default 0)"},
       {"--style-seed", &F::seed, "seed of the thickness randomness and the media textures (default 1)"},

@@ -2,6 +2,7 @@
 // prompt, with the file dialog, and with a "busy" frame before blocking work.
 #include <imgui.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "persistence.h"
@@ -83,6 +84,23 @@ void saveOrAsk(Ui& ui, Document& document, const ViewState& view, Feedback& feed
   });
 }
 
+void startExport(AppState& state, const std::string& path) {
+  state.tools.exporter.start(exportScene(state.document, state.view, path), path);
+}
+
+bool pollExport(AppState& state) {
+  auto out = state.tools.exporter.poll();
+  if (!out) return false;
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.1f s", out->seconds);
+  ++state.feedback.exportsFinished;
+  state.feedback.lastExport = out->cancelled ? "cancelled" : out->error.empty() ? "written" : out->error;
+  if (out->cancelled) reportInfo(state.feedback, "export of " + out->path + " cancelled: nothing written");
+  else if (!out->error.empty()) reportError(state.feedback, "export: " + out->error);
+  else reportInfo(state.feedback, "exported " + out->path + " (" + seconds + ")");
+  return true;
+}
+
 void showExportDialog(Ui& ui, AppState& state) {
   const Document& document = state.document;
   if (!document.open) return;
@@ -90,10 +108,7 @@ void showExportDialog(Ui& ui, AppState& state) {
   start = fs::path(start).replace_extension(".png").string();
   ui.dialog.show(
       FileDialog::Mode::Export, start,
-      [&state](const std::string& path) {
-        if (guard(state.feedback, [&] { exportDrawing(state.document, state.view, path); }))
-          reportInfo(state.feedback, "exported " + path);
-      },
+      [&state](const std::string& path) { guard(state.feedback, [&] { startExport(state, path); }); },
       [&state] {
         exportSettingsWidgets(state, 200);
         ImGui::TextDisabled("The files are what photic-render writes for the saved scene.");

@@ -161,17 +161,30 @@ void saveDocument(Document& document, const ViewState& view, const std::string& 
   addRecentFile(path);
 }
 
-void exportDrawing(const Document& document, const ViewState& view, const std::string& path) {
-  requireDocument(document);
+void checkExportPath(const std::string& path) {
   const std::string ext = lowerExtension(path);
   if (ext != ".svg" && ext != ".png" && ext != ".pdf")
     throw ParameterError(path + ": unknown export format '" + ext + "' (expected .svg, .png or .pdf)");
+}
+
+Scene exportScene(const Document& document, const ViewState& view, const std::string& path) {
+  requireDocument(document);
   // Exactly what a saved file gives photic-render: the JSON round trip.
-  const Scene scene = fromJson(toJson(currentScene(document, view)), path);
-  const RenderResult result = document.session->render(scene);
+  return fromJson(toJson(currentScene(document, view)), path);
+}
+
+void writeDrawing(const RenderResult& result, const Scene& scene, const std::string& path) {
+  checkExportPath(path);
+  const std::string ext = lowerExtension(path);
   if (ext == ".svg") writeSvg(result.drawing, path);
   else if (ext == ".pdf") writePdf(result.drawing, path, kDefaultPdfDpi, scene.output.background);
   else writePng(result.drawing, path, scene.output.background);
+}
+
+void exportDrawing(const Document& document, const ViewState& view, const std::string& path) {
+  checkExportPath(path);
+  const Scene scene = exportScene(document, view, path);
+  writeDrawing(document.session->render(scene), scene, path);
 }
 
 void commit(AppState& state, const std::string& name, Scene next, const std::string& mergeKey) {

@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "export_job.h"
 #include "light_tool.h"
 #include "strokes_job.h"
 #include "style_job.h"
@@ -133,6 +134,7 @@ struct Tools {
   LightTool lightTool;  // the optimiser behind "Add light", on its worker thread
   StrokesJob strokes;   // the view's strokes stage, on its worker thread
   StyleJob style;       // the view's style stage, on its worker thread
+  ExportJob exporter;   // full-size exports from the dialog, on their worker thread
 };
 
 // What the commands report: banners for the window, and the counts the
@@ -142,6 +144,8 @@ struct Feedback {
   std::uint64_t errorCount = 0;  // error banners ever shown (the script runner fails on new ones)
   int lightRunsFinished = 0;     // optimisations that ended, whichever way
   std::string lastLightError;    // why the last one did not add a light ("" = it did)
+  int exportsFinished = 0;       // background exports that ended, whichever way
+  std::string lastExport;        // "written", "cancelled" or the error of the last one
 };
 
 struct AppState {
@@ -175,6 +179,11 @@ void saveDocument(Document& document, const ViewState& view, const std::string& 
 // `photic-render SAVED.json -o PATH`. The extension picks SVG, PNG or PDF
 // (at 96 dpi, photic-render's default).
 void exportDrawing(const Document& document, const ViewState& view, const std::string& path);
+// exportDrawing's parts, for the export that runs on a worker (export_job.h):
+// the extension check, the saved scene, and the writer the extension picks.
+void checkExportPath(const std::string& path);
+Scene exportScene(const Document& document, const ViewState& view, const std::string& path);
+void writeDrawing(const RenderResult& result, const Scene& scene, const std::string& path);
 
 // ---- edits (each one undoable command) ---------------------------------------
 // Renders `next` to validate it, then applies it to the history. The camera
@@ -220,6 +229,14 @@ bool addLightAtPixel(const Document& document, const ViewState& view, Tools& too
 // Called every frame: commits a finished optimisation, reports a failed one.
 // Returns true when a light was added.
 bool pollLightTool(AppState& state);
+
+// ---- export ------------------------------------------------------------------
+// Starts the export of the saved scene to `path` on its worker (export_job.h);
+// throws (nothing started) for a bad extension or while one runs.
+void startExport(AppState& state, const std::string& path);
+// Called every frame: reports a finished export (written, failed or
+// cancelled) in a banner. Returns true when one finished.
+bool pollExport(AppState& state);
 
 // ---- strokes and style ---------------------------------------------------------
 // Once a frame, after the view render: collects finished strokes and style

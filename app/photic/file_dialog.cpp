@@ -22,6 +22,7 @@ const char* title(FileDialog::Mode mode) {
     case FileDialog::Mode::Open: return "Open mesh or scene###filedialog";
     case FileDialog::Mode::SaveScene: return "Save scene as###filedialog";
     case FileDialog::Mode::Export: return "Export drawing###filedialog";
+    case FileDialog::Mode::OpenPaper: return "Paper image###filedialog";
   }
   return "File###filedialog";
 }
@@ -32,7 +33,8 @@ std::vector<std::string> FileDialog::extensions(Mode mode) {
   switch (mode) {
     case Mode::Open: return {".obj", ".off", ".ply", ".stl", ".om", ".json"};
     case Mode::SaveScene: return {".json"};
-    case Mode::Export: return {".png", ".svg"};
+    case Mode::Export: return {".png", ".svg", ".pdf"};
+    case Mode::OpenPaper: return {".png", ".jpg", ".jpeg"};
   }
   return {};
 }
@@ -85,7 +87,8 @@ void FileDialog::accept(const std::string& typed) {
     path_ = (folder_ / "").string();
     return;
   }
-  if (mode_ == Mode::Open && !fs::is_regular_file(p, ec)) {
+  const bool opening = mode_ == Mode::Open || mode_ == Mode::OpenPaper;
+  if (opening && !fs::is_regular_file(p, ec)) {
     error_ = p.string() + ": no such file";
     return;
   }
@@ -93,10 +96,10 @@ void FileDialog::accept(const std::string& typed) {
   const auto wanted = extensions(mode_);
   if (mode_ == Mode::SaveScene && lower(p.extension().string()) != ".json") p += ".json";
   if (mode_ == Mode::Export && std::find(wanted.begin(), wanted.end(), lower(p.extension().string())) == wanted.end()) {
-    error_ = "export to a .png or .svg file";
+    error_ = "export to a .png, .svg or .pdf file";
     return;
   }
-  if (mode_ != Mode::Open && !fs::is_directory(p.parent_path(), ec)) {
+  if (!opening && !fs::is_directory(p.parent_path(), ec)) {
     error_ = p.parent_path().string() + ": folder does not exist";
     return;
   }
@@ -147,7 +150,7 @@ void FileDialog::draw() {
   if (ImGui::InputText("##path", &path_, ImGuiInputTextFlags_EnterReturnsTrue)) accept(path_);
   if (!error_.empty()) ImGui::TextColored(ImVec4(0.9f, 0.2f, 0.2f, 1), "%s", error_.c_str());
   if (extra_) extra_();
-  const char* ok = mode_ == Mode::Open ? "Open" : mode_ == Mode::SaveScene ? "Save" : "Export";
+  const char* ok = mode_ == Mode::Open || mode_ == Mode::OpenPaper ? "Open" : mode_ == Mode::SaveScene ? "Save" : "Export";
   if (ImGui::Button(ok, ImVec2(100, 0))) accept(path_);
   ImGui::SameLine();
   if (ImGui::Button("Cancel", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {

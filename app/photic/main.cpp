@@ -240,7 +240,8 @@ int run(const Options& options, const char* argv0) {
     auto previous = std::chrono::steady_clock::now();
     std::string title;
     while (!ui.quit) {
-      const bool animate = scripted || ui.busy || tools.lightTool.running() || eagerFrames > 0;
+      const bool animate =
+          scripted || ui.busy || tools.lightTool.running() || tools.exporter.running() || eagerFrames > 0;
       if (animate) glfwPollEvents();
       else glfwWaitEventsTimeout(0.25);  // idle: no busy loop on a shared machine
       if (eagerFrames > 0) --eagerFrames;
@@ -259,6 +260,7 @@ int run(const Options& options, const char* argv0) {
         if (input) eagerFrames = 4;
       }
       pollLightTool(state);
+      pollExport(state);
       if (script) {
         script->step(ui, state);
         if (script->done() && finalFrames < 0) finalFrames = 3;

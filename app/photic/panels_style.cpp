@@ -8,12 +8,17 @@
 #include <cmath>
 #include <cstdio>
 
+#include <filesystem>
+
 #include "photic/dbsc/fit.h"
+#include "photic/photo/photograph.h"
 #include "photic/scene/styled.h"
 #include "enum_combo.h"
 #include "ui.h"
 
 namespace photic::gui {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -95,6 +100,26 @@ void drawSwatch(const Swatch& swatch) {
 
 }  // namespace
 
+void setPaperImage(AppState& state, const std::string& path) {
+  (void)paperFromImage(readPhotograph(path), 1);  // a file that is no image fails here, nothing changed
+  SceneStyle next = state.document.scene().style;
+  next.paper.image = path;
+  setStyle(state, next, "Paper image");
+}
+
+// Begins at the paper in use, else at the bundled papers (assets/papers,
+// under the current folder or the source tree), else the current folder.
+void showPaperDialog(Ui& ui, AppState& state) {
+  const SceneStyle& style = state.document.scene().style;
+  std::string start = style.paper.image;
+  std::error_code ec;
+  for (const fs::path& folder : {fs::current_path(ec) / "assets" / "papers", fs::path(PHOTIC_SOURCE_DIR) / "assets" / "papers"})
+    if (start.empty() && fs::is_directory(folder, ec)) start = folder.string();
+  ui.dialog.show(FileDialog::Mode::OpenPaper, start, [&state](const std::string& path) {
+    guard(state.feedback, [&] { setPaperImage(state, path); });
+  });
+}
+
 void drawStyleSection(Ui& ui, AppState& state) {
   const SceneStyle current = state.document.scene().style;
   SceneStyle next = current;
@@ -115,12 +140,16 @@ void drawStyleSection(Ui& ui, AppState& state) {
       slider("pressure", next.pressure, 0, 1, "%.2f");
       static const std::vector<std::string> kinds{"smooth", "medium", "rough"};
       ImGui::SetNextItemWidth(150);
-      if (ImGui::BeginCombo("paper", next.paper.image.empty() ? next.paper.kind.c_str() : "image")) {
+      const std::string shown = next.paper.image.empty() ? next.paper.kind : fs::path(next.paper.image).filename().string();
+      if (ImGui::BeginCombo("paper", shown.c_str())) {
         for (const std::string& k : kinds)
           if (ImGui::Selectable(k.c_str(), next.paper.image.empty() && k == next.paper.kind))
             next.paper.kind = k, next.paper.image.clear(), name = "Paper";
+        if (ImGui::Selectable("image ...", !next.paper.image.empty())) showPaperDialog(ui, state);
         ImGui::EndCombo();
       }
+      if (!next.paper.image.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", next.paper.image.c_str());
+      if (!next.paper.image.empty()) slider("paper roughness", next.paper.roughness, 0, 1, "%.2f");
       if (ImGui::Checkbox("show paper", &next.paper.visible)) name = "Paper shown";
       slider("jitter (px)", next.jitter, 0, 4, "%.2f");
     }

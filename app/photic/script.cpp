@@ -92,6 +92,18 @@ void ScriptRunner::step(Ui& ui, AppState& state) {
     else if (++waitedFrames_ > 6000) fail("wait-strokes: no strokes after 6000 frames");
     return;
   }
+  if (waitingExport_) {
+    // pollExport (the frame loop's, before this) counts the finished ones.
+    if (feedback.exportsFinished > exportsBefore_) {
+      waitingExport_ = false;
+      exportsBefore_ = feedback.exportsFinished;
+      if (feedback.lastExport != expectedExport_)
+        fail("wait-export: expected the export " + expectedExport_ + ", it was " + feedback.lastExport);
+    } else if (!state.tools.exporter.pending()) {
+      fail("wait-export: no export is running");
+    }
+    return;
+  }
   waitedFrames_ = 0;
   if (waiting_) {
     pollLightTool(state);
@@ -244,6 +256,12 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
     need(4, "orbit-drag|pan-drag|drag X0 Y0 X1 Y1");
     const Button b = c == "orbit-drag" ? Button::Right : c == "pan-drag" ? Button::Middle : Button::Left;
     drag(b, pixel(view.viewport, w[1], w[2]), pixel(view.viewport, w[3], w[4]));
+  } else if (c == "hover") {
+    // hover X Y | hover off: where the pointer rests (the brush cursor);
+    // a scripted run ignores the real pointer.
+    if (w.size() == 2 && w[1] == "off") ui.hoverPixel = {-1, -1};
+    else if (w.size() == 3) ui.hoverPixel = pixel(view.viewport, w[1], w[2]);
+    else fail("usage: hover X Y | hover off");
   } else if (c == "click") {
     need(2, "click X Y");
     const Vec2 p = pixel(view.viewport, w[1], w[2]);
@@ -315,14 +333,18 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
     // style on|off, or style medium|grade|width|pressure|paper VALUE, or
     // style thickness|modifier NAME on|off: the Style panel's edits.
     if (w.size() < 2 || w.size() > 4)
-      fail("usage: style on|off | style medium|grade|width|pressure|paper VALUE | style thickness|modifier NAME on|off");
+      fail("usage: style on|off | style medium|grade|width|pressure|paper|paper-image VALUE | style thickness|modifier NAME on|off");
     SceneStyle next = document.scene().style;
     if (w.size() == 2) next.enabled = onOff(w[1]);
     else if (w[1] == "medium") next.medium = mediumFromString(w[2]);
     else if (w[1] == "grade") next.grade = pencilGradeFromString(w[2]);
     else if (w[1] == "width") next.thickness.constant.width = number(w[2]);
     else if (w[1] == "pressure") next.pressure = number(w[2]);
-    else if (w[1] == "paper") next.paper.kind = w[2];
+    else if (w[1] == "paper") next.paper.kind = w[2], next.paper.image.clear();
+    else if (w[1] == "paper-image") {
+      setPaperImage(s, w[2]);
+      return;
+    }
     else if (w[1] == "thickness" && w.size() == 4) setEnabled(next.thickness, thicknessSchemeFromString(w[2]), onOff(w[3]));
     else if (w[1] == "modifier" && w.size() == 4) setEnabled(next.modifiers, strokeModifierFromString(w[2]), onOff(w[3]));
     else fail("unknown style setting '" + w[1] + "'");
@@ -383,8 +405,24 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
     if (w.size() < 2) fail("usage: save SCENE.json");
     saveDocument(document, view, rest(w));
   } else if (c == "export") {
-    if (w.size() < 2) fail("usage: export PATH.png|PATH.svg");
+    if (w.size() < 2) fail("usage: export PATH.png|PATH.svg|PATH.pdf");
     exportDrawing(document, view, rest(w));
+  } else if (c == "export-in-background") {
+    // As the export dialog: the window goes on drawing while it renders.
+    if (w.size() < 2) fail("usage: export-in-background PATH.png|PATH.svg|PATH.pdf");
+    exportsBefore_ = feedback.exportsFinished;
+    startExport(s, rest(w));
+  } else if (c == "cancel-export") {
+    if (!tools.exporter.running()) fail("cancel-export: no export is running");
+    tools.exporter.cancel();
+  } else if (c == "wait-export") {
+    // wait-export [written|cancelled]: until the started export ends as said.
+    if (w.size() > 2 || (w.size() == 2 && w[1] != "written" && w[1] != "cancelled"))
+      fail("usage: wait-export [written|cancelled]");
+    if (!tools.exporter.pending() && feedback.exportsFinished <= exportsBefore_)
+      fail("wait-export: no export was started (export-in-background)");
+    expectedExport_ = w.size() == 2 ? w[1] : "written";
+    waitingExport_ = true;
   } else if (c == "autosave") {
     if (!autosave(document, view, feedback, 0, true)) fail("autosave: the scene has no unsaved changes");
   } else if (c == "expect-lights") {

@@ -32,7 +32,7 @@ class ScriptRunner {
 
   // Runs what is due this frame (at most one command). Throws ScriptError.
   void step(Ui& ui, AppState& state);
-  bool done() const { return next_ >= lines_.size() && actions_.empty() && !waiting_ && !waitingStrokes_; }
+  bool done() const { return next_ >= lines_.size() && actions_.empty() && !waiting_ && !waitingStrokes_ && !waitingExport_; }
 
   // Set for one frame when a `screenshot` is due: the frame loop writes the
   // frame it has just drawn there and clears it.
@@ -57,6 +57,9 @@ class ScriptRunner {
   std::deque<std::function<void()>> actions_;
   bool waiting_ = false;  // for the light optimiser
   bool waitingStrokes_ = false;  // for the view's strokes (wait-strokes)
+  bool waitingExport_ = false;   // for a background export (wait-export)
+  std::string expectedExport_;   // what wait-export expects: written or cancelled
+  int exportsBefore_ = 0;
   int waitedFrames_ = 0;
   bool waitQuietly_ = false;  // a failed or cancelled run does not fail the script
   int lightRunsBefore_ = 0;

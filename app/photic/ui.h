@@ -98,6 +98,10 @@ void saveOrAsk(Ui& ui, Document& document, const ViewState& view, Feedback& feed
                std::function<void()> then = {});
 // The dialog shows the export settings, which are edits of the scene.
 void showExportDialog(Ui& ui, AppState& state);
+// The Style panel's paper picker: a .png/.jpg tile as the paper (one
+// undoable edit; a file that is not an image is an error, nothing changed).
+void showPaperDialog(Ui& ui, AppState& state);
+void setPaperImage(AppState& state, const std::string& path);
 
 // Pointer events in viewport pixels (the script sends the same).
 enum class Button { Left, Right, Middle };
@@ -122,7 +126,7 @@ void drawSceneSection(Ui& ui, AppState& state);
 void exportSettingsWidgets(AppState& state, float width);
 void drawLightsSection(Ui& ui, AppState& state);
 double drawMenuBar(Ui& ui, AppState& state);  // returns its height
-void drawStatusBar(Ui& ui, const Document& document, const ViewState& view, const Tools& tools, double y, double width,
+void drawStatusBar(Ui& ui, const Document& document, const ViewState& view, Tools& tools, double y, double width,
                    double height);
 void drawBanners(const Ui& ui, Feedback& feedback);  // the close buttons remove banners
 // What is wrong with the last frame's layout (ui.layout), one line each:

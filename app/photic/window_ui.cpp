@@ -111,7 +111,7 @@ double drawMenuBar(Ui& ui, AppState& state) {
   return height;
 }
 
-void drawStatusBar(Ui& ui, const Document& document, const ViewState& view, const Tools& tools, double y, double width,
+void drawStatusBar(Ui& ui, const Document& document, const ViewState& view, Tools& tools, double y, double width,
                    double height) {
   ImGui::SetNextWindowPos(ImVec2(0, float(y)));
   ImGui::SetNextWindowSize(ImVec2(float(width), float(height)));
@@ -172,6 +172,14 @@ void drawStatusBar(Ui& ui, const Document& document, const ViewState& view, cons
   if (tools.lightTool.running()) {
     ImGui::SameLine();
     ImGui::ProgressBar(float(tools.lightTool.progress()), ImVec2(120, 0), "light ...");
+  }
+  if (tools.exporter.running()) {
+    ImGui::SameLine();
+    const char* what = tools.exporter.stage() == ExportJob::Stage::Writing ? "writing ..." : "exporting ...";
+    ImGui::ProgressBar(float(tools.exporter.progress()), ImVec2(120, 0), what);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tools.exporter.path().c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("cancel export")) tools.exporter.cancel();
   }
   ui.layout.statusTop = y;
   ui.layout.statusWidth = width;

@@ -3,6 +3,7 @@
 // per row (wrapping round the columns for a closed curve), so interpolation
 // is a sparse LU and least squares a banded (cyclic) Gram matrix, linear in
 // the data for strokes of thousands of points.
+#include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
@@ -52,6 +53,9 @@ BasisRows basisRows(const std::vector<double>& knots, int p, int n, bool closed,
   }
   return rows;
 }
+
+// Up to this many unknowns the least-squares Gram matrix is solved dense.
+constexpr int kDenseUnknowns = 64;
 
 int column(int i, int n, bool closed) { return closed ? ((i % n) + n) % n : i; }
 
@@ -153,8 +157,13 @@ std::vector<Vec3> leastSquaresControls(const std::vector<double>& knots, int p, 
     out.back() = data.back();
   }
   if (unknowns <= 0) return out;
+  // A stroke's fit tries several counts of a few dozen disks each: there a
+  // dense Gram matrix (summed in place, LDLᵀ) beats sorting triplets into a
+  // sparse one; long strokes keep the sparse, linear-time solve.
+  const bool dense = unknowns <= kDenseUnknowns;
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(std::size_t(k1 - k0) * std::size_t((p + 1) * (p + 1)));
+  if (!dense) entries.reserve(std::size_t(k1 - k0) * std::size_t((p + 1) * (p + 1)));
+  Eigen::MatrixXd Gd = dense ? Eigen::MatrixXd::Zero(unknowns, unknowns) : Eigen::MatrixXd();
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(unknowns, 3);
   std::vector<int> cols(std::size_t(p + 1));
   std::vector<double> vals(std::size_t(p + 1));
@@ -170,18 +179,35 @@ std::vector<Vec3> leastSquaresControls(const std::vector<double>& knots, int p, 
     }
     for (int a = 0; a < count; ++a) {
       for (int c = 0; c < 3; ++c) h(cols[std::size_t(a)], c) += vals[std::size_t(a)] * rk[c];
-      for (int b = 0; b < count; ++b)
-        entries.emplace_back(cols[std::size_t(a)], cols[std::size_t(b)], vals[std::size_t(a)] * vals[std::size_t(b)]);
+      for (int b = 0; b < count; ++b) {
+        const double g = vals[std::size_t(a)] * vals[std::size_t(b)];
+        if (dense) Gd(cols[std::size_t(a)], cols[std::size_t(b)]) += g;
+        else entries.emplace_back(cols[std::size_t(a)], cols[std::size_t(b)], g);
+      }
     }
   }
   SparseMatrix G(unknowns, unknowns);
-  G.setFromTriplets(entries.begin(), entries.end());
-  Cholesky solver(G);
-  if (solver.info() != Eigen::Success) return {};
-  const Eigen::MatrixXd X = solver.solve(h);
-  if (solver.info() != Eigen::Success || !X.allFinite()) return {};
+  Eigen::MatrixXd X;
+  if (dense) {
+    const Eigen::LDLT<Eigen::MatrixXd> solver(Gd);
+    // Singular (a disk no datum weighs) reads as failure, as the sparse
+    // factor's zero pivot does; the dense factor would pass it silently.
+    const Eigen::VectorXd d = solver.vectorD();
+    if (solver.info() != Eigen::Success || !(d.minCoeff() > 1e-14 * d.maxCoeff())) return {};
+    X = solver.solve(h);
+  } else {
+    G.setFromTriplets(entries.begin(), entries.end());
+    Cholesky solver(G);
+    if (solver.info() != Eigen::Success) return {};
+    X = solver.solve(h);
+    if (solver.info() != Eigen::Success) return {};
+  }
+  if (!X.allFinite()) return {};
   Eigen::VectorXd radius = X.col(2);
-  if (radius.minCoeff() < 0) radius = nonNegative(G, h.col(2), radius);
+  if (radius.minCoeff() < 0) {
+    if (dense) G = Gd.sparseView();
+    radius = nonNegative(G, h.col(2), radius);
+  }
   for (int i = 0; i < unknowns; ++i) out[std::size_t(i + offset)] = {X(i, 0), X(i, 1), radius(i)};
   return out;
 }

@@ -5,7 +5,7 @@
 #include "timing.h"
 
 #include "photic/core/error.h"
-#include "photic/output/writers.h"
+#include "photic/photo/photograph.h"
 #include "photic/render/shading.h"
 
 namespace photic {
@@ -28,7 +28,7 @@ namespace {
 
 std::optional<RasterImage> paperTile(const SceneStyle& style) {
   if (style.paper.image.empty()) return std::nullopt;
-  return readPng(style.paper.image);
+  return readPhotograph(style.paper.image);  // PNG or JPEG, as --paper and the GUI's picker take
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 namespace photic::style_detail {
 
@@ -59,6 +60,33 @@ inline double valueNoise(std::uint64_t seed, double x, double y, std::int64_t pe
 inline double valueNoise(std::uint64_t seed, double x, double y, std::int64_t period = 0) {
   return valueNoise(seed, x, y, period, period);
 }
+
+// valueNoise(seed, x, y, periodX, periodY) with its lattice hashed once: a
+// table of periodX × periodY values, so a texture that samples one tiling
+// lattice many times (the procedural paper) pays two lookups and a fade per
+// sample instead of four hashes. Same values to the bit as valueNoise.
+class PeriodicValueNoise {
+ public:
+  PeriodicValueNoise(std::uint64_t seed, std::int64_t periodX, std::int64_t periodY)
+      : px_(std::max<std::int64_t>(1, periodX)), py_(std::max<std::int64_t>(1, periodY)),
+        values_(std::size_t(px_) * std::size_t(py_)) {
+    for (std::int64_t j = 0; j < py_; ++j)
+      for (std::int64_t i = 0; i < px_; ++i) values_[std::size_t(j * px_ + i)] = hash01(seed, i, j);
+  }
+  double operator()(double x, double y) const {
+    const double fx = std::floor(x), fy = std::floor(y);
+    const std::int64_t i0 = wrap(std::int64_t(fx), px_), i1 = wrap(std::int64_t(fx) + 1, px_);
+    const std::int64_t j0 = wrap(std::int64_t(fy), py_), j1 = wrap(std::int64_t(fy) + 1, py_);
+    const double u = fade(x - fx), v = fade(y - fy);
+    return lerp(lerp(at(i0, j0), at(i1, j0), u), lerp(at(i0, j1), at(i1, j1), u), v);
+  }
+
+ private:
+  static std::int64_t wrap(std::int64_t k, std::int64_t period) { return ((k % period) + period) % period; }
+  double at(std::int64_t i, std::int64_t j) const { return values_[std::size_t(j * px_ + i)]; }
+  std::int64_t px_, py_;
+  std::vector<double> values_;
+};
 
 inline double smoothstep(double e0, double e1, double x) {
   const double f = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);

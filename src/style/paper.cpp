@@ -99,23 +99,28 @@ Paper proceduralPaper(const PaperParameters& params, std::uint64_t seed) {
   const auto periodOf = [&](double cell) { return std::max<std::int64_t>(1, std::llround(n / cell)); };
   const std::int64_t warpPeriod = periodOf(params.grain * 6), streakX = periodOf(params.grain * 12),
                      streakY = periodOf(params.grain * 1.5);
+  const PeriodicValueNoise warpX(hashOf(seed, 10), warpPeriod, warpPeriod), warpY(hashOf(seed, 11), warpPeriod, warpPeriod);
+  const PeriodicValueNoise streaks(hashOf(seed, 12), streakX, streakY);
+  std::vector<PeriodicValueNoise> octaves;
+  double frequency[4];
+  for (int k = 0; k < 4; ++k) {
+    // A whole number of lattice cells per tile, so the octave wraps.
+    const std::int64_t period = periodOf(params.grain * double(1 << k));
+    octaves.emplace_back(hashOf(seed, k), period, period);
+    frequency[k] = double(period) / n;
+  }
   std::vector<float> field(std::size_t(n) * std::size_t(n));
   detail::parallelFor(std::size_t(n), 8, [&](std::size_t row) {
     const double y = double(row) + 0.5;
     for (int column = 0; column < n; ++column) {
       const double x = column + 0.5;
       const double wf = double(warpPeriod) / n;
-      const double wx = x + params.grain * 2 * (valueNoise(hashOf(seed, 10), x * wf, y * wf, warpPeriod) - 0.5);
-      const double wy = y + params.grain * 2 * (valueNoise(hashOf(seed, 11), x * wf, y * wf, warpPeriod) - 0.5);
+      const double wx = x + params.grain * 2 * (warpX(x * wf, y * wf) - 0.5);
+      const double wy = y + params.grain * 2 * (warpY(x * wf, y * wf) - 0.5);
       double sum = 0;
-      for (int k = 0; k < 4; ++k) {
-        // A whole number of lattice cells per tile, so the octave wraps.
-        const std::int64_t period = periodOf(params.grain * double(1 << k));
-        const double f = double(period) / n;
-        sum += kAmplitude[k] * valueNoise(hashOf(seed, k), wx * f, wy * f, period);
-      }
-      const double streak =
-          valueNoise(hashOf(seed, 12), wx * double(streakX) / n, wy * double(streakY) / n, streakX, streakY);
+      for (int k = 0; k < 4; ++k)
+        sum += kAmplitude[k] * octaves[std::size_t(k)](wx * frequency[k], wy * frequency[k]);
+      const double streak = streaks(wx * double(streakX) / n, wy * double(streakY) / n);
       field[row * std::size_t(n) + std::size_t(column)] = float(sum + 0.45 * streak);
     }
   });

@@ -6,6 +6,9 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "photic/dbsc/outline.h"
 
@@ -38,6 +41,33 @@ struct Edge {
   double at(double x, double y) const { return a * x + b * y + c; }
 };
 Edge edgeThrough(Vec2 p, Vec2 q) { return {-(q.y - p.y), q.x - p.x, (q.y - p.y) * p.x - (q.x - p.x) * p.y}; }
+
+// Bit k set where sample k of the pixel lies on the inner side of all three
+// edges (corner: each edge's value at the pixel's corner; offset: its change
+// to each sample). Small triangles leave most pixels partly covered, so this
+// is the rasteriser's inner loop: two lanes at a time and no branches, with
+// the same additions and comparisons as one sample at a time.
+std::uint16_t sampleMask(const double corner[3], const double offset[3][16]) {
+#if defined(__SSE2__)
+  const __m128d zero = _mm_setzero_pd();
+  const __m128d c0 = _mm_set1_pd(corner[0]), c1 = _mm_set1_pd(corner[1]), c2 = _mm_set1_pd(corner[2]);
+  unsigned bits = 0;
+  for (int k = 0; k < 16; k += 2) {
+    const __m128d in0 = _mm_cmpge_pd(_mm_add_pd(c0, _mm_loadu_pd(&offset[0][k])), zero);
+    const __m128d in1 = _mm_cmpge_pd(_mm_add_pd(c1, _mm_loadu_pd(&offset[1][k])), zero);
+    const __m128d in2 = _mm_cmpge_pd(_mm_add_pd(c2, _mm_loadu_pd(&offset[2][k])), zero);
+    bits |= unsigned(_mm_movemask_pd(_mm_and_pd(_mm_and_pd(in0, in1), in2))) << k;
+  }
+  return std::uint16_t(bits);
+#else
+  unsigned bits = 0;
+  for (int k = 0; k < 16; ++k)
+    bits |= unsigned((corner[0] + offset[0][k] >= 0) & (corner[1] + offset[1][k] >= 0) &
+                     (corner[2] + offset[2][k] >= 0))
+            << k;
+  return std::uint16_t(bits);
+#endif
+}
 
 }  // namespace
 
@@ -160,10 +190,7 @@ void StrokeTile::draw(const PreparedStroke& stroke, int triangle) {
       // A pixel that earlier triangles cover wholly needs no sample test:
       // only its coordinates may still improve (below).
       if (!full && mask_[i] != 0xffff) {
-        bits = 0;
-        for (int k = 0; k < 16; ++k)
-          if (corner[0] + offset[0][k] >= 0 && corner[1] + offset[1][k] >= 0 && corner[2] + offset[2][k] >= 0)
-            bits |= std::uint16_t(1u << k);
+        bits = sampleMask(corner, offset);
         if (bits == 0) continue;
       }
       mask_[i] |= bits;

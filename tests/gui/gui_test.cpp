@@ -586,3 +586,76 @@ TEST_F(Gui, StylePanelDrawsBodiesAndMediaAndMatchesTheExport) {
   EXPECT_GT(covered, w * h / 200);
   EXPECT_LT(differing, w * h / 50) << differing << " of " << w * h << " pixels differ";
 }
+
+// The dialog's export runs on its worker while the window goes on drawing:
+// what it writes is the synchronous export's bytes (photic-render's), and a
+// cancelled one leaves no file, not even a temporary one.
+TEST_F(Gui, BackgroundExportWritesTheSameFileAndACancelledOneWritesNothing) {
+  REQUIRE_XVFB();
+  const std::string script = "view 30 15\n"
+                             "style on\n"
+                             "export-size 512x512\n"
+                             "export " + path("sync.png") + "\n"
+                             "export-in-background " + path("worker.png") + "\n"
+                             "wait-export\n"
+                             // Seconds of work (strokes, a pencil at 3000²): still running two frames on.
+                             "export-size 3000x3000\n"
+                             "strokes on\n"
+                             "style medium pencil\n"
+                             "export-in-background " + path("cancelled.png") + "\n"
+                             "expect-error export-in-background " + path("second.png") + "\n"
+                             "cancel-export\n"
+                             "wait-export cancelled\n"
+                             "expect-error wait-export\n";
+  const Outcome o = gui(script);
+  ASSERT_EQ(o.code, 0) << o.err << o.out;
+  ASSERT_TRUE(fs::exists(path("worker.png")));
+  EXPECT_TRUE(readFile(path("worker.png")) == readFile(path("sync.png"))) << "the worker's export differs";
+  EXPECT_FALSE(fs::exists(path("second.png")));
+  EXPECT_FALSE(fs::exists(path("cancelled.png")));
+  for (const auto& entry : fs::directory_iterator(dir_))
+    EXPECT_EQ(entry.path().filename().string().find("cancelled"), std::string::npos) << entry.path();
+}
+
+// The brush cursor: with the style on, a ring of the bodies' base width (at
+// the view's scale) round the resting pointer, and nothing else changes.
+TEST_F(Gui, BrushCursorIsARingOfTheBaseWidthAtThePointer) {
+  REQUIRE_XVFB();
+  const double width = 24;  // px at 1024: large enough to measure the ring
+  const std::string script = "style on\n"
+                             "style width " + std::to_string(width) + "\n"
+                             "wait-strokes\n"
+                             "hover 40% 50%\n"
+                             "frames 3\n"
+                             "screenshot " + path("with.png") + "\n"
+                             "hover off\n"
+                             "frames 3\n"
+                             "screenshot " + path("without.png") + "\n"
+                             "expect-error hover 1\n";
+  const Outcome o = gui(script, "--stats " + quote(path("stats.json")));
+  ASSERT_EQ(o.code, 0) << o.err << o.out;
+  const auto view = nlohmann::json::parse(readFile(path("stats.json")))["view"];
+  const double x = view["x"], y = view["y"], w = view["width"], h = view["height"];
+  const double cx = x + 0.4 * w, cy = y + 0.5 * h;
+  const double radius = width * w / 1024 / 2;  // the view's scale is 1 under Xvfb
+  const photic::RasterImage with = photic::readPng(path("with.png")), without = photic::readPng(path("without.png"));
+  ASSERT_EQ(with.width, without.width);
+  int changed = 0, outsideRing = 0, nearInner = 0, nearOuter = 0;
+  // The view only: the status bar's frame times change from frame to frame.
+  for (int j = int(y); j < int(y + h); ++j)
+    for (int i = int(x); i < int(x + w); ++i) {
+      const std::size_t k = (std::size_t(j) * with.width + i) * 4;
+      int d = 0;
+      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(with.rgba[k + c]) - int(without.rgba[k + c])));
+      if (d <= 24) continue;
+      ++changed;
+      const double r = std::hypot(i + 0.5 - cx, j + 0.5 - cy);
+      if (r < radius - 2 || r > radius + 5) ++outsideRing;
+      if (std::abs(r - radius) < 1.5) ++nearInner;
+      if (std::abs(r - radius - 3) < 1.5) ++nearOuter;
+    }
+  std::printf("brush ring radius %.1f px: %d pixels changed, %d outside the ring\n", radius, changed, outsideRing);
+  EXPECT_GT(nearInner, int(2 * radius));  // the dark circle, most of the way round
+  EXPECT_GT(nearOuter, int(2 * radius));  // the light halo outside it
+  EXPECT_EQ(outsideRing, 0);
+}

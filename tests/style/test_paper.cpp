@@ -7,9 +7,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include "photic/output/writers.h"
 #include "photic/style/paper.h"
+#include "../../src/style/noise.h"
 #include "test_media_curves.h"
 
 using namespace photic;
@@ -171,3 +173,21 @@ TEST(BundledPapers, LoadAsTileableHeightFields) {
 }
 
 }  // namespace
+
+// The procedural paper samples its tiling lattices from tables hashed once
+// (noise.h: PeriodicValueNoise); they must give valueNoise's values to the
+// bit, at lattice points, inside cells, far outside the tile and at
+// negative coordinates, for square and stretched periods.
+TEST(PeriodicValueNoise, EqualsHashedValueNoiseToTheBit) {
+  using photic::style_detail::PeriodicValueNoise;
+  using photic::style_detail::valueNoise;
+  for (const auto [px, py] : {std::pair<std::int64_t, std::int64_t>{1, 1}, {7, 7}, {43, 5}, {256, 341}}) {
+    const std::uint64_t seed = 0x5eed + std::uint64_t(px * 31 + py);
+    const PeriodicValueNoise table(seed, px, py);
+    for (double x : {-1000.25, -3.0, -0.5, 0.0, 0.3, 1.0, 6.999, 42.5, 255.75, 1e6 + 0.125})
+      for (double y : {-77.5, -1.0, 0.0, 0.45, 4.0, 340.9, 12345.678}) {
+        const double a = table(x, y), b = valueNoise(seed, x, y, px, py);
+        EXPECT_EQ(a, b) << "period " << px << "x" << py << " at (" << x << ", " << y << ")";
+      }
+  }
+}

@@ -375,7 +375,9 @@ int run(int argc, char** argv) {
   {
     Scene scratch;
     scratch.mesh.path = f.input;
-    scratch.style.enabled = fromImage;  // --from-image draws in a style
+    // --from-image draws in a style; a scene file may have its style on, so
+    // style flags with one are checked again once the file is read.
+    scratch.style.enabled = fromImage || lower(fs::path(f.input).extension().string()) == ".json";
     // A scene file may hold the look_at camera that --target alone adjusts;
     // that combination is checked again once the file is read.
     if (app.count("--target") || app.count("--up")) scratch.camera.view = LookAtView{};

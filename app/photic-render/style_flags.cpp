@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "parse.h"
+#include "photic/output/Drawing.h"
 
 namespace photic::cli {
 
@@ -26,9 +27,53 @@ const std::vector<StyleFlagInfo>& styleFlagTable() {
       {"--dash", &F::dash, "dash pattern D1,G1[,D2,G2[,D3,G3]] in px at 1024"},
       {"--modifiers", &F::modifiers, "geometry modifiers on, comma-separated: smooth, displace, stretch, tip-remove"},
       {"--medium-for", &F::mediumFor, "per line type media, TYPE=MEDIUM,... (e.g. contours=pencil,pel=ink)"},
+      {"--override", &F::overrides,
+       "per type and strokes level looks, SELECTOR:KEY=VALUE,...;... with SELECTOR TYPE, TYPE@LEVEL, @LEVEL or *, "
+       "KEY medium, grade, pressure, color, opacity, width_factor (e.g. 'contours@0:medium=pencil,grade=6B;pel:"
+       "color=#803020')"},
   };
   return table;
 }
+
+namespace {
+
+// One --override entry: SELECTOR:KEY=VALUE,... (docs/cli.md, "Style").
+StyleOverride parseOverride(const std::string& entry) {
+  const char* flag = "--override";
+  const auto colon = entry.find(':');
+  checked(flag, 0, colon != std::string::npos,
+          ("SELECTOR:KEY=VALUE,... (got '" + entry + "')").c_str());
+  StyleOverride o;
+  const std::string selector = entry.substr(0, colon);
+  const auto at = selector.find('@');
+  const std::string type = selector.substr(0, at);
+  if (!type.empty() && type != "*") o.type = named(type, flag, lineTypeFromString);
+  if (at != std::string::npos) o.level = wholeNumber(selector.substr(at + 1), flag, 0, 1000);
+  for (const std::string& item : split(entry.substr(colon + 1), ',')) {
+    const auto eq = item.find('=');
+    checked(flag, 0, eq != std::string::npos && eq > 0, ("KEY=VALUE (got '" + item + "' in '" + entry + "')").c_str());
+    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+    if (key == "medium") o.medium = named(value, flag, mediumFromString);
+    else if (key == "grade") o.grade = named(value, flag, pencilGradeFromString);
+    else if (key == "pressure") o.pressure = within(value, flag, 0, 1);
+    else if (key == "opacity") o.opacity = within(value, flag, 0, 1);
+    else if (key == "width_factor") o.widthFactor = within(value, flag, 0.01, 100);
+    else if (key == "color" || key == "colour") {
+      try {
+        parseColor(value);
+      } catch (const std::exception&) {
+        throw UsageError(std::string(flag) + ": color must be #rrggbb (got '" + value + "')");
+      }
+      o.color = value;
+    } else {
+      throw UsageError(std::string(flag) + ": unknown key '" + key +
+                       "' (expected medium, grade, pressure, color, opacity or width_factor)");
+    }
+  }
+  return o;
+}
+
+}  // namespace
 
 void applyStyleFlags(const StyleFlags& f, const std::function<bool(const char*)>& given, SceneStyle& style) {
   if (f.style) style.enabled = true;
@@ -85,15 +130,21 @@ void applyStyleFlags(const StyleFlags& f, const std::function<bool(const char*)>
     for (const std::string& name : split(f.modifiers, ','))
       setEnabled(style.modifiers, named(name, "--modifiers", strokeModifierFromString), true);
   }
+  // The command line's overrides come before the scene file's: the first
+  // that matches a body sets a field, so a flag wins over the file.
+  std::vector<StyleOverride> fromFlags;
+  if (given("--override"))
+    for (const std::string& entry : split(f.overrides, ';')) fromFlags.push_back(parseOverride(entry));
   if (given("--medium-for")) {
     for (const std::string& item : split(f.mediumFor, ',')) {
       const auto [type, medium] = typedValue(item, "--medium-for");
       StyleOverride o;
       o.type = type;
       o.medium = named(medium, "--medium-for", mediumFromString);
-      style.overrides.push_back(o);
+      fromFlags.push_back(o);
     }
   }
+  style.overrides.insert(style.overrides.begin(), fromFlags.begin(), fromFlags.end());
 }
 
 }  // namespace photic::cli

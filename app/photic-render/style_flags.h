@@ -12,7 +12,7 @@ namespace photic::cli {
 struct StyleFlags {
   bool style = false, noPaper = false, mediaInSvg = false;
   std::string medium, grade, pressure, paper, paperRoughness, jitter, seed, tolerance, width, thickness, taper, cap,
-      dash, modifiers, mediumFor;
+      dash, modifiers, mediumFor, overrides;
 };
 
 // The valued flags with their help text, in --help order (what registers

@@ -56,6 +56,13 @@ TEST_F(StyleCli, StyleFlagsAreCheckedAndNamed) {
   expectOneLineError(run(in + "--style --paper papyrus"), 2, {"--paper"});
   expectOneLineError(run(in + "--style --paper missing.png"), 2, {"--paper"});
   expectOneLineError(run(in + "--style --medium-for nothing=pencil"), 2, {"--medium-for"});
+  expectOneLineError(run(in + "--style --override contours"), 2, {"--override", "SELECTOR"});
+  expectOneLineError(run(in + "--style --override contours:opacity=2"), 2, {"--override", "2"});
+  expectOneLineError(run(in + "--style --override nothing:medium=pencil"), 2, {"--override", "nothing"});
+  expectOneLineError(run(in + "--style --override contours:hue=1"), 2, {"--override", "hue"});
+  expectOneLineError(run(in + "--style --override contours@-1:medium=ink"), 2, {"--override"});
+  expectOneLineError(run(in + "--style --override contours:color=red"), 2, {"--override", "red"});
+  expectOneLineError(run(in + "--style --override contours:width_factor"), 2, {"--override", "KEY=VALUE"});
   expectOneLineError(run(in + "--medium pencil"), 2, {"--medium", "--style"});
   expectOneLineError(run(in + "--edge-blur 2"), 2, {"--edge-blur", "--from-image"});
   EXPECT_FALSE(fs::exists(dir_ / "a.svg"));
@@ -95,4 +102,30 @@ TEST_F(StyleCli, FromImageDrawsAPhotographsEdgesInPencil) {
   expectOneLineError(run("--from-image gone.png -o e.png"), 1, {"gone.png"});
   expectOneLineError(run(quote(asset("spot.obj")) + " --from-image photo.png -o e.png"), 2, {"--from-image"});
   EXPECT_FALSE(fs::exists(dir_ / "e.png"));
+}
+
+// --override: per type and per strokes level looks, in the order given and
+// ahead of the scene file's own overrides (the first match sets a field).
+TEST_F(StyleCli, OverridesSetLooksPerTypeAndLevelAndWinOverTheScenesOwn) {
+  const std::string in = quote(asset("spot.obj")) + " --size 256x256 --style ";
+  ASSERT_EQ(run(in + "--override 'contours:color=#00ff00' --save-scene file.json -o f.svg").code, 0);
+  const Outcome r = run("file.json --override 'contours:color=#ff0000,width_factor=2;@0:medium=pencil,grade=6B' "
+                        "--save-scene s.json -o a.svg");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const photic::Scene saved = photic::loadScene((dir_ / "s.json").string());
+  ASSERT_EQ(saved.style.overrides.size(), 3u);
+  const photic::StyleOverride &first = saved.style.overrides[0], &second = saved.style.overrides[1];
+  EXPECT_EQ(first.type, photic::LineType::Contour);
+  EXPECT_FALSE(first.level.has_value());
+  EXPECT_EQ(first.color, "#ff0000");
+  EXPECT_EQ(first.widthFactor, 2.0);
+  EXPECT_FALSE(second.type.has_value());
+  EXPECT_EQ(second.level, 0);
+  EXPECT_EQ(second.medium, photic::Medium::Pencil);
+  EXPECT_EQ(second.grade, photic::PencilGrade::B6);
+  EXPECT_EQ(saved.style.overrides[2].color, "#00ff00");  // the file's, after the flags'
+  const std::string before = readFile(dir_ / "f.svg"), after = readFile(dir_ / "a.svg");
+  EXPECT_GT(count(before, "fill=\"#00ff00\""), 0u);
+  EXPECT_EQ(count(after, "fill=\"#00ff00\""), 0u);
+  EXPECT_EQ(count(after, "fill=\"#ff0000\""), count(before, "fill=\"#00ff00\""));
 }

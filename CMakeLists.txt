@@ -46,6 +46,9 @@ find_package(OpenImageIO CONFIG REQUIRED)
 # and cv::pencilSketch as its baseline; private to photic_core, so no public
 # header sees it (docs/photo.md).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc photo)
+# nanoflann (header-only kd-tree): the approximate nearest-neighbour search of
+# the synthesis stage's image analogies (SPEC §6, docs/synthesis.md).
+find_package(nanoflann CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -69,7 +72,7 @@ target_compile_options(photic_core PRIVATE -Wall -Wextra)
 target_compile_definitions(photic_core PRIVATE _USE_MATH_DEFINES)
 target_link_libraries(photic_core
   PUBLIC TBB::tbb
-  PRIVATE OpenMeshCore OpenMeshTools nlohmann_json::nlohmann_json embree Eigen3::Eigen Spectra::Spectra
+  PRIVATE OpenMeshCore OpenMeshTools nlohmann_json::nlohmann_json embree Eigen3::Eigen Spectra::Spectra nanoflann::nanoflann
           OpenImageIO::OpenImageIO PkgConfig::CAIRO opencv_core opencv_imgproc opencv_photo)
 
 if(PHOTIC_FUZZ)

@@ -159,6 +159,8 @@ void validate(const AnalogyParameters& p) {
     throw ParameterError("analogy PCA dimensions: " + std::to_string(p.pcaDimensions) + " (must be in 0..64)");
   if (p.annCandidates < 1 || p.annCandidates > 32)
     throw ParameterError("analogy ANN candidates: " + std::to_string(p.annCandidates) + " (must be in 1..32)");
+  if (p.annStride < 1 || p.annStride > 4)
+    throw ParameterError("analogy ANN stride: " + std::to_string(p.annStride) + " (must be in 1..4)");
   if (!(p.annEpsilon >= 0 && p.annEpsilon <= 100))
     throw ParameterError("analogy ANN epsilon: " + detail::numberText(p.annEpsilon) + " (must be in [0, 100])");
 }
@@ -221,10 +223,10 @@ AnalogyResult imageAnalogy(const FloatImage& a, const FloatImage& aPrime, const 
     // The approximate candidates of every pixel of the level, on all threads.
     const int dims = annDims(fine, hasCoarse);
     const std::size_t aCount = Ak.v.size();
-    const std::size_t stride = std::max<std::size_t>(1, aCount / 20000);
+    const std::size_t sampleStep = std::max<std::size_t>(1, aCount / 20000);
     std::vector<float> sample;
     std::vector<float> f(static_cast<std::size_t>(dims));
-    for (std::size_t i = 0; i < aCount; i += stride) {
+    for (std::size_t i = 0; i < aCount; i += sampleStep) {
       annFeature(m.a, fine, coarse, int(i % std::size_t(Ak.w)), int(i / std::size_t(Ak.w)), f.data());
       sample.insert(sample.end(), f.begin(), f.end());
     }
@@ -239,14 +241,19 @@ AnalogyResult imageAnalogy(const FloatImage& a, const FloatImage& aPrime, const 
       }
     });
     const FeatureIndex index(std::move(points), reduced);
-    const int kNear = params.annCandidates;
-    std::vector<std::int32_t> near(Bk.v.size() * std::size_t(kNear), -1);
-    detail::parallelFor(std::size_t(Bk.h), 2, [&](std::size_t y) {
+    // Queried at every `stride`-th pixel in x and y; the pixels between take
+    // the candidates of the query point at or before them, shifted by their
+    // offset from it (the neighbour's match continued, as coherence does).
+    const int kNear = params.annCandidates, stride = params.annStride;
+    const int gw = (Bk.w + stride - 1) / stride, gh = (Bk.h + stride - 1) / stride;
+    std::vector<std::int32_t> near(std::size_t(gw) * std::size_t(gh) * std::size_t(kNear), -1);
+    detail::parallelFor(std::size_t(gh), 2, [&](std::size_t gy) {
       std::vector<float> in(static_cast<std::size_t>(dims)), q(static_cast<std::size_t>(reduced));
-      for (int x = 0; x < Bk.w; ++x) {
-        annFeature(m.b, fine, coarse, x, int(y), in.data());
+      for (int gx = 0; gx < gw; ++gx) {
+        annFeature(m.b, fine, coarse, gx * stride, int(gy) * stride, in.data());
         pca.project(in.data(), q.data());
-        index.nearest(q.data(), kNear, float(params.annEpsilon), &near[(y * std::size_t(Bk.w) + std::size_t(x)) * std::size_t(kNear)]);
+        index.nearest(q.data(), kNear, float(params.annEpsilon),
+                      &near[(gy * std::size_t(gw) + std::size_t(gx)) * std::size_t(kNear)]);
       }
     });
 
@@ -261,11 +268,13 @@ AnalogyResult imageAnalogy(const FloatImage& a, const FloatImage& aPrime, const 
         const std::size_t qi = std::size_t(y) * std::size_t(Bk.w) + std::size_t(x);
         double dApp = std::numeric_limits<double>::infinity();
         std::int32_t pApp = 0;
+        const int gx = x / stride, gy = y / stride, ox = x - gx * stride, oy = y - gy * stride;
         for (int c = 0; c < kNear; ++c) {
-          const std::int32_t p = near[qi * std::size_t(kNear) + std::size_t(c)];
+          const std::int32_t p = near[(std::size_t(gy) * std::size_t(gw) + std::size_t(gx)) * std::size_t(kNear) + std::size_t(c)];
           if (p < 0) continue;
-          const double d = m.distance(p % Ak.w, p / Ak.w, x, y);
-          if (d < dApp) dApp = d, pApp = p;
+          const int px = std::min(p % Ak.w + ox, Ak.w - 1), py = std::min(p / Ak.w + oy, Ak.h - 1);
+          const double d = m.distance(px, py, x, y);
+          if (d < dApp) dApp = d, pApp = py * Ak.w + px;
         }
         double dCoh = std::numeric_limits<double>::infinity();
         std::int32_t pCoh = -1;

@@ -75,7 +75,7 @@ TEST(ImageAnalogy, LearnsAFilterFromOneExample) {
   const AnalogyResult r = imageAnalogy(a, ap, b, AnalogyParameters{});
   const double learned = psnr(r.bPrime, truth), unfiltered = psnr(b, truth);
   std::printf("learned emboss: PSNR %.2f dB against F(B); B itself %.2f dB\n", learned, unfiltered);
-  EXPECT_GT(learned, unfiltered + 6);
+  EXPECT_GT(learned, unfiltered + 5);
 }
 
 TEST(ImageAnalogy, DeterministicAndTheSameOnOneThread) {

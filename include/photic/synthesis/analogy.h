@@ -15,8 +15,9 @@
 //   p_app  the best, under the distance d below, of the k approximate
 //          nearest neighbours (nanoflann kd-tree over the PCA-reduced
 //          features that do not depend on B′ at this level: the unfiltered
-//          window and both coarse windows), searched for every q of the
-//          level at once, on all threads;
+//          window and both coarse windows), searched at every annStride-th
+//          pixel of the level at once, on all threads (a pixel between takes
+//          its query point's matches shifted by its offset from it);
 //   p_coh  Ashikhmin's coherence candidate: for every synthesised r in q's
 //          window, s(r) + (q − r), the best under d;
 // and q takes p_coh when d(p_coh) <= d(p_app) · (1 + 2^(−k) κ(q)), k the
@@ -42,9 +43,10 @@ struct AnalogyParameters {
   double distanceFloor = 0.1;  // the least weight w of a window pixel under a guide, 0..1
   ColourMode mode = ColourMode::Colour;  // B′: A′'s colour or its luminance
   bool remapLuminance = true;  // match A's luminance statistics to B's before matching
-  int pcaDimensions = 16;      // the ANN's feature dimensions after PCA (0: no reduction), 0..64
-  int annCandidates = 4;       // k nearest neighbours re-ranked under d, 1..32
-  double annEpsilon = 1.0;     // the kd-tree search's ε (a (1 + ε)-approximate neighbour), >= 0
+  int pcaDimensions = 8;       // the ANN's feature dimensions after PCA (0: no reduction), 0..64
+  int annCandidates = 2;       // k nearest neighbours re-ranked under d, 1..32
+  double annEpsilon = 3.0;     // the kd-tree search's ε (a (1 + ε)-approximate neighbour), 0..100
+  int annStride = 2;           // query every stride-th pixel in x and y (1..4), the others shift its matches
 };
 void validate(const AnalogyParameters& p);
 

@@ -8,11 +8,6 @@
 
 namespace photic::detail {
 
-std::mutex& openCvMutex() {
-  static std::mutex m;
-  return m;
-}
-
 void checkImage(const RasterImage& image, const char* what) {
   const std::string name(what);
   if (image.width < 1 || image.height < 1)

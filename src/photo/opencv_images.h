@@ -1,21 +1,12 @@
-// Internal to src/photo: RasterImage ↔ cv::Mat, and the one lock every
-// OpenCV call of the stage holds.
+// Internal to src/photo: RasterImage ↔ cv::Mat. Every OpenCV call of the
+// stage holds detail::openCvMutex() (core/opencv_lock.h).
 #pragma once
 #include <opencv2/core.hpp>
 
-#include <mutex>
-
+#include "../core/opencv_lock.h"
 #include "photic/core/RasterImage.h"
 
 namespace photic::detail {
-
-// Held around every call into OpenCV, so our code calls it from one thread
-// at a time: OpenCV core loads the system's libblas.so.3, and Debian's serial
-// OpenBLAS is not safe with concurrent callers (docs/dependencies.md). The
-// stage never runs OpenCV inside a parallel loop; OpenCV's own parallel loops
-// (TBB, shared with ours and bounded by tbb::global_control) run inside a
-// call and give the same pixels for any thread count (docs/photo.md).
-std::mutex& openCvMutex();
 
 // ParameterError "<what>: ..." unless 1 <= width, height and rgba holds
 // 4 · width · height bytes.

@@ -1,10 +1,12 @@
 // synthesis/<method>/<size>: image analogies (analogy.h, SPEC §6) of the
 // StyLit example at size × size: A = the source scene's full render, A′ the
-// artist's drawing of it, B the target scene's full render, each resized
-// (aspect kept, then the centre cropped to a square) by the photo stage's
-// resize. The images are read from $PHOTIC_STYLIT_DIR, or ../shared/styles/
-// stylit, or the bundled assets/styles; without them a synthetic pair
-// (value noise and an emboss) stands in, labelled "synthetic". Methods:
+// artist's drawing of it, B the target scene's full render. With
+// $PHOTIC_SYNTHESIS_INPUTS the files ebsynth is timed on are read:
+// <dir>/<size>/{source,style,target}.png as scripts/ebsynth-anchor.sh writes
+// them (the centred square cropped, then resized); otherwise the StyLit set
+// ($PHOTIC_STYLIT_DIR or ../shared/styles/stylit) is resized here (aspect
+// kept, then the centre cropped); without either a synthetic pair stands
+// in, labelled "synthetic". Methods:
 // "analogy" (plain: global κ, Gaussian L2) and "feature-guided" (κ(v) and the
 // feature-weighted distance; v from the distance to B's edges). The anchor
 // is ebsynth on the same files in the same run (scripts/ebsynth-anchor.sh;
@@ -85,8 +87,14 @@ const Inputs& inputs(int size) {
   if (it != cache.end()) return it->second;
   Inputs in;
   const std::string dir = stylitDir();
-  in.label = dir.empty() ? "synthetic" : "stylit";
-  if (!dir.empty()) {
+  const char* prepared = std::getenv("PHOTIC_SYNTHESIS_INPUTS");
+  const std::string sized = prepared ? std::string(prepared) + "/" + std::to_string(size) : "";
+  in.label = prepared ? "ebsynth-inputs" : dir.empty() ? "synthetic" : "stylit";
+  if (prepared) {
+    in.a = toFloatImage(readPhotograph(sized + "/source.png"), ColourMode::Colour);
+    in.ap = toFloatImage(readPhotograph(sized + "/style.png"), ColourMode::Colour);
+    in.b = toFloatImage(readPhotograph(sized + "/target.png"), ColourMode::Colour);
+  } else if (!dir.empty()) {
     in.a = squareOf(readPhotograph(dir + "/source_fullgi.png"), size);
     in.ap = squareOf(readPhotograph(dir + "/source_style.png"), size);
     in.b = squareOf(readPhotograph(dir + "/target_fullgi.png"), size);

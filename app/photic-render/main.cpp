@@ -220,6 +220,7 @@ void applyFlags(const Flags& f, CLI::App& app, Scene& scene) {
   if (f.noWeld) scene.mesh.weldVertices = false;
   applyStrokeFlags(f.strokes, given, scene.strokes);
   applyStyleFlags(f.style, given, scene.style);
+  applyExampleFlags(f.example, given, given("--shading"), scene.shading);
 }
 
 // Fails before any rendering when an output cannot be written at all.
@@ -317,6 +318,10 @@ int run(int argc, char** argv) {
     app.add_option(info.name, f.style.*(info.value), info.help)->group("Style");
   app.add_flag("--no-paper", f.style.noPaper, "media: leave the paper out of the background")->group("Style");
   app.add_flag("--media-in-svg", f.style.mediaInSvg, "media layers also as raster layers in the SVG")->group("Style");
+  for (const ExampleFlagInfo& info : exampleFlagTable())
+    app.add_option(info.name, f.example.*(info.value), info.help)->group("Shading from an example");
+  app.add_flag("--example-luminance", f.example.luminance, "B' in the example's luminance, not its colours")
+      ->group("Shading from an example");
   app.add_option("--save-scene", f.saveScene, "write the scene as rendered (JSON) to FILE");
   app.add_option("--from-image", f.fromImage,
                  "draw a photograph (PNG, JPEG, TIFF ...) instead of a mesh: its edges as DBSC strokes, in pencil "
@@ -377,7 +382,9 @@ int run(int argc, char** argv) {
     scratch.mesh.path = f.input;
     // --from-image draws in a style; a scene file may have its style on, so
     // style flags with one are checked again once the file is read.
-    scratch.style.enabled = fromImage || lower(fs::path(f.input).extension().string()) == ".json";
+    const bool sceneFile = lower(fs::path(f.input).extension().string()) == ".json";
+    scratch.style.enabled = fromImage || sceneFile;
+    if (sceneFile) scratch.shading.example.style = f.input;  // the file may name an example
     // A scene file may hold the look_at camera that --target alone adjusts;
     // that combination is checked again once the file is read.
     if (app.count("--target") || app.count("--up")) scratch.camera.view = LookAtView{};

@@ -9,6 +9,7 @@
 
 #include "photic/scene/pipeline.h"
 #include "stroke_flags.h"
+#include "example_flags.h"
 #include "style_flags.h"
 
 namespace photic::cli {
@@ -23,6 +24,7 @@ struct Flags {
   int threads = 0;
   StrokeFlags strokes;
   StyleFlags style;
+  ExampleFlags example;
   std::string fromImage, edgeBlur, edgeThresholds, minChain;
 };
 

@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "example_job.h"
 #include "export_job.h"
 #include "light_tool.h"
 #include "strokes_job.h"
@@ -107,6 +108,14 @@ struct ViewState {
     StyleResult result;
     std::optional<StyleJob::Key> key, failed;
   } style;
+  // The shading from an example the view shows (example_job.h): B′ as made
+  // (preview or full size) for which key, and the full size asked for this
+  // view (the key of a full-size run; another view drops it).
+  struct Example {
+    std::shared_ptr<const RasterImage> image;
+    std::optional<ExampleJob::Key> key, failed, fullWanted;
+    ExampleStats stats;
+  } example;
   // What the drawing was last composed from (the render serial it made, and
   // the workers' results in it), so each new result is composed once.
   struct Composed {
@@ -114,6 +123,7 @@ struct ViewState {
     std::shared_ptr<const StrokeSet> strokes;
     std::shared_ptr<const StyledFrame> styled;
     std::shared_ptr<const MediaLayers> media;
+    std::shared_ptr<const RasterImage> example;
     bool operator==(const Composed&) const = default;
   } composed;
 };
@@ -134,6 +144,7 @@ struct Tools {
   LightTool lightTool;  // the optimiser behind "Add light", on its worker thread
   StrokesJob strokes;   // the view's strokes stage, on its worker thread
   StyleJob style;       // the view's style stage, on its worker thread
+  ExampleJob example;   // the view's shading from an example, on its worker thread
   ExportJob exporter;   // full-size exports from the dialog, on their worker thread
 };
 
@@ -244,6 +255,9 @@ bool pollExport(AppState& state);
 // not have yet (cancelling one that is out of date; the style waits for the
 // strokes it reads), and composes the view's drawing with them.
 void updateStrokes(AppState& state);
+// Asks for the example shading at the view's full size (the preview is made
+// at a reduced size while the view moves); a no-op without an example.
+void requestFullExample(AppState& state);
 // Edits of the strokes section (one undoable command each).
 void setStrokes(AppState& state, const SceneStrokes& strokes, const std::string& name, const std::string& mergeKey = {});
 // The style section replaced, one undoable command (the Style panel).

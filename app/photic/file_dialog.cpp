@@ -22,7 +22,7 @@ const char* title(FileDialog::Mode mode) {
     case FileDialog::Mode::Open: return "Open mesh or scene###filedialog";
     case FileDialog::Mode::SaveScene: return "Save scene as###filedialog";
     case FileDialog::Mode::Export: return "Export drawing###filedialog";
-    case FileDialog::Mode::OpenPaper: return "Paper image###filedialog";
+    case FileDialog::Mode::OpenImage: return "Open image###filedialog";
   }
   return "File###filedialog";
 }
@@ -34,7 +34,7 @@ std::vector<std::string> FileDialog::extensions(Mode mode) {
     case Mode::Open: return {".obj", ".off", ".ply", ".stl", ".om", ".json"};
     case Mode::SaveScene: return {".json"};
     case Mode::Export: return {".png", ".svg", ".pdf"};
-    case Mode::OpenPaper: return {".png", ".jpg", ".jpeg"};
+    case Mode::OpenImage: return {".png", ".jpg", ".jpeg"};
   }
   return {};
 }
@@ -87,7 +87,7 @@ void FileDialog::accept(const std::string& typed) {
     path_ = (folder_ / "").string();
     return;
   }
-  const bool opening = mode_ == Mode::Open || mode_ == Mode::OpenPaper;
+  const bool opening = mode_ == Mode::Open || mode_ == Mode::OpenImage;
   if (opening && !fs::is_regular_file(p, ec)) {
     error_ = p.string() + ": no such file";
     return;
@@ -150,7 +150,7 @@ void FileDialog::draw() {
   if (ImGui::InputText("##path", &path_, ImGuiInputTextFlags_EnterReturnsTrue)) accept(path_);
   if (!error_.empty()) ImGui::TextColored(ImVec4(0.9f, 0.2f, 0.2f, 1), "%s", error_.c_str());
   if (extra_) extra_();
-  const char* ok = mode_ == Mode::Open || mode_ == Mode::OpenPaper ? "Open" : mode_ == Mode::SaveScene ? "Save" : "Export";
+  const char* ok = mode_ == Mode::Open || mode_ == Mode::OpenImage ? "Open" : mode_ == Mode::SaveScene ? "Save" : "Export";
   if (ImGui::Button(ok, ImVec2(100, 0))) accept(path_);
   ImGui::SameLine();
   if (ImGui::Button("Cancel", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {

@@ -11,7 +11,7 @@ namespace photic::gui {
 
 class FileDialog {
  public:
-  enum class Mode { Open, SaveScene, Export, OpenPaper };
+  enum class Mode { Open, SaveScene, Export, OpenImage };
 
   // Shows the dialog from the next frame on. `start` is a file or folder to
   // begin in ("" = the current folder). `extra` (optional) draws additional

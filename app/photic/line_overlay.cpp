@@ -14,8 +14,9 @@ LineOverlay rasterizeLines(const Drawing& full) {
   // Only the lines' bounding box is rendered (less to draw, upload and blend
   // in software GL). The points move by whole pixels, which leaves cairo's
   // coverage of every pixel as it is in the full-size picture.
-  // Media and paper are images over the whole drawing: drawn whole.
-  bool images = bool(full.paper);
+  // Media, paper and an underlay (shading from an example) are images over
+  // the whole drawing: drawn whole.
+  bool images = bool(full.paper) || bool(full.underlay);
   for (const DrawingLayer& layer : full.layers) images |= bool(layer.media);
   if (images) {
     out.image = rasterize(full, Background::Transparent);

@@ -241,7 +241,8 @@ int run(const Options& options, const char* argv0) {
     std::string title;
     while (!ui.quit) {
       const bool animate =
-          scripted || ui.busy || tools.lightTool.running() || tools.exporter.running() || eagerFrames > 0;
+          scripted || ui.busy || tools.lightTool.running() || tools.exporter.running() || tools.example.running() ||
+          eagerFrames > 0;
       if (animate) glfwPollEvents();
       else glfwWaitEventsTimeout(0.25);  // idle: no busy loop on a shared machine
       if (eagerFrames > 0) --eagerFrames;

@@ -76,6 +76,8 @@ void drawSceneSection(Ui& ui, AppState& state) {
       });
   }
 
+  drawExampleWidgets(ui, state);
+
   // The main light the PELs (and the shading) use outside every light's region.
   int main = int(scene.lights.main);
   const char* mains[] = {"headlight", "eye point"};

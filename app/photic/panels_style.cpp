@@ -111,11 +111,8 @@ void setPaperImage(AppState& state, const std::string& path) {
 // under the current folder or the source tree), else the current folder.
 void showPaperDialog(Ui& ui, AppState& state) {
   const SceneStyle& style = state.document.scene().style;
-  std::string start = style.paper.image;
-  std::error_code ec;
-  for (const fs::path& folder : {fs::current_path(ec) / "assets" / "papers", fs::path(PHOTIC_SOURCE_DIR) / "assets" / "papers"})
-    if (start.empty() && fs::is_directory(folder, ec)) start = folder.string();
-  ui.dialog.show(FileDialog::Mode::OpenPaper, start, [&state](const std::string& path) {
+  const std::string start = !style.paper.image.empty() ? style.paper.image : bundledAssetFolder("papers");
+  ui.dialog.show(FileDialog::Mode::OpenImage, start, [&state](const std::string& path) {
     guard(state.feedback, [&] { setPaperImage(state, path); });
   });
 }

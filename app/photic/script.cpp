@@ -84,9 +84,10 @@ void ScriptRunner::step(Ui& ui, AppState& state) {
   errorsBefore_ = feedback.errorCount;
   if (waitingStrokes_) {
     // Until the worker is idle and the view shows what it made (or it was cancelled).
-    const bool idle = !state.tools.strokes.running() && !state.tools.style.running();
+    const bool idle = !state.tools.strokes.running() && !state.tools.style.running() && !state.tools.example.running();
     const Scene& scene = state.document.scene();
-    const bool wanted = state.document.open && (scene.strokes.parameters.enabled || scene.style.enabled);
+    const bool example = scene.shading.enabled && scene.shading.example.enabled();
+    const bool wanted = state.document.open && (scene.strokes.parameters.enabled || scene.style.enabled || example);
     if (idle && (!wanted || state.view.render.composedWithStrokes || state.view.strokes.cancelled))
       waitingStrokes_ = false;
     else if (++waitedFrames_ > 6000) fail("wait-strokes: no strokes after 6000 frames");
@@ -349,6 +350,43 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
     else if (w[1] == "modifier" && w.size() == 4) setEnabled(next.modifiers, strokeModifierFromString(w[2]), onOff(w[3]));
     else fail("unknown style setting '" + w[1] + "'");
     setStyle(s, next, "Style (script)");
+  } else if (c == "example") {
+    // example none | example NAME (a bundled pair) | example STYLE.png [SOURCE.png]
+    if (w.size() < 2 || w.size() > 3) fail("usage: example none | example NAME | example STYLE.png [SOURCE.png]");
+    if (w[1] == "none") {
+      SceneShadingExample e = document.scene().shading.example;
+      e.style.clear(), e.source.clear();
+      setExample(s, e, "No shading example");
+      return;
+    }
+    for (const BundledExample& b : bundledExamples())
+      if (b.name == w[1] && w.size() == 2) return setExampleFile(s, b.style, b.source);
+    setExampleFile(s, w[1], w.size() == 3 ? w[2] : "");
+  } else if (c == "example-set") {
+    need(2, "example-set method|features|kappa-near|kappa-far|kappa|w|sigma|patch|levels|colour VALUE");
+    SceneShadingExample e = document.scene().shading.example;
+    if (w[1] == "method") e.method = exampleMethodFromString(w[2]);
+    else if (w[1] == "features") e.features = exampleFeaturesFromString(w[2]);
+    else if (w[1] == "kappa-near") e.kappaNear = number(w[2]);
+    else if (w[1] == "kappa-far") e.kappaFar = number(w[2]);
+    else if (w[1] == "kappa") e.kappa = number(w[2]);
+    else if (w[1] == "w") e.w = number(w[2]);
+    else if (w[1] == "sigma") e.sigma = number(w[2]);
+    else if (w[1] == "patch") e.patch = integer(w[2]);
+    else if (w[1] == "levels") e.levels = integer(w[2]);
+    else if (w[1] == "colour") e.colour = onOff(w[2]);
+    else fail("unknown example setting '" + w[1] + "'");
+    setExample(s, e, "Example (script)");
+  } else if (c == "example-full") {
+    requestFullExample(s);
+  } else if (c == "expect-example") {
+    // expect-example none|preview|full: what the view's underlay is.
+    need(1, "expect-example none|preview|full");
+    const ViewState::Example& e = view.example;
+    const bool drawn = view.render.result && view.render.result->drawing.underlay && e.key;
+    const bool full = drawn && e.key->width == view.viewport.width && e.key->height == view.viewport.height;
+    const std::string is = !drawn ? "none" : full ? "full" : "preview";
+    if (is != w[1]) fail("expected the view's example shading " + w[1] + ", it is " + is);
   } else if (c == "expect-bodies") {
     // expect-bodies none|some|N [media]: filled DBSC outlines in the view's
     // drawing; with "media", some layer must also carry a media image.

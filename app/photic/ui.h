@@ -101,6 +101,19 @@ void showExportDialog(Ui& ui, AppState& state);
 // The Style panel's paper picker: a .png/.jpg tile as the paper (one
 // undoable edit; a file that is not an image is an error, nothing changed).
 void showPaperDialog(Ui& ui, AppState& state);
+// Shading from an example (panels_example.cpp): the bundled pairs
+// (assets/styles: X-…-style.png with the X-…-source.png of the same first
+// word), the section's widgets, and the edits as the panel and the script
+// make them (each one undoable; a file that is no image changes nothing).
+struct BundledExample {
+  std::string name, style, source;
+};
+std::string bundledAssetFolder(const std::string& name);  // assets/<name> under the current folder or the source tree
+std::vector<BundledExample> bundledExamples();
+void drawExampleWidgets(Ui& ui, AppState& state);
+void setExample(AppState& state, const SceneShadingExample& example, const std::string& name,
+                const std::string& mergeKey = {});
+void setExampleFile(AppState& state, const std::string& style, const std::string& source);
 void setPaperImage(AppState& state, const std::string& path);
 
 // Pointer events in viewport pixels (the script sends the same).

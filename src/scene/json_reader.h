@@ -126,6 +126,7 @@ inline ojson style(const LineStyle& s) {
 namespace photic {
 struct SceneStrokes;
 struct SceneStyle;
+struct SceneShadingExample;
 namespace detail {
 // The scene file's "strokes" section (scene_strokes_json.cpp, docs/scene-format.md).
 void readStrokes(Reader& root, SceneStrokes& strokes);
@@ -133,5 +134,8 @@ ojson strokesJson(const SceneStrokes& strokes);
 // The scene file's "style" section (scene_style_json.cpp, docs/style.md).
 void readSceneStyle(Reader& root, SceneStyle& style);
 ojson sceneStyleJson(const SceneStyle& style);
+// shading.example (scene_example_json.cpp): read from the shading object's reader.
+void readShadingExample(Reader& shading, SceneShadingExample& example);
+ojson shadingExampleJson(const SceneShadingExample& example);
 }  // namespace detail
 }  // namespace photic

@@ -13,6 +13,7 @@
 #include "photic/core/error.h"
 #include "photic/lines/extract.h"
 #include "photic/render/shading.h"
+#include "example_stage.h"
 #include "style_stage.h"
 
 namespace photic {
@@ -130,6 +131,7 @@ struct RenderSession::State {
   std::shared_ptr<const StrokeSet> strokes;
   StrokeStats strokeStats;
   detail::StyleStage style;
+  detail::ExampleStage example;
   // Time spent by prepare() since the last render, reported by that render.
   double loadMs = 0, geometryMs = 0;
 };
@@ -359,7 +361,9 @@ RenderResult RenderSession::render(const Scene& scene, const std::function<bool(
     result.addTiming("visibility", visibilityMs);
 
   if (scene.shading.enabled) {
-    const ShadingKey key{s.geometryGeneration, scene.shading, scene.camera, scene.lights.main, scene.output.width,
+    SceneShading shading = scene.shading;
+    shading.example = {};  // B does not depend on the example
+    const ShadingKey key{s.geometryGeneration, shading, scene.camera, scene.lights.main, scene.output.width,
                          scene.output.height};
     if (s.shadingKey == key) {
       cached("shading");
@@ -400,6 +404,8 @@ RenderResult RenderSession::render(const Scene& scene, const std::function<bool(
   }
 
   if (scene.style.enabled) s.style.run(*frame, scene, geometry, camera, s.geometryGeneration, result, cached);
+  // After the strokes: the feature field may read them (example_shading.h).
+  if (scene.shading.enabled) s.example.run(*frame, scene, result, cached, progress);
 
   result.addTiming("projection", timed([&] { result.drawing = composeDrawing(*frame, scene, &result.lines); }));
   result.frame = std::move(frame);

@@ -123,7 +123,55 @@ void validateLight(const SceneLight& l, const std::string& field) {
   }
 }
 
+// shading.example (docs/synthesis.md): ranges as the synthesis stage
+// checks them, named by the scene's fields.
+void validateShadingExample(const SceneShadingExample& e) {
+  const std::string f = "shading.example.";
+  requireWithin(e.kappaNear, 0, 1000, f + "kappa_near");
+  requireWithin(e.kappaFar, 0, 1000, f + "kappa_far");
+  if (e.kappaNear > e.kappaFar)
+    throw ParameterError(f + "kappa_near must be <= kappa_far (got " + str(e.kappaNear) + " and " + str(e.kappaFar) + ")");
+  requireWithin(e.kappa, 0, 1000, f + "kappa");
+  requireWithin(e.w, 0.01, 10, f + "w");
+  requireWithin(e.sigma, 0.1, 100, f + "sigma");
+  if (e.levels < 0 || e.levels > 12)
+    throw ParameterError(f + "levels must be 0 (automatic) or 1..12 (got " + std::to_string(e.levels) + ")");
+  if (e.neighbourhood < 3 || e.neighbourhood > 11 || e.neighbourhood % 2 == 0)
+    throw ParameterError(f + "neighbourhood must be odd, 3..11 (got " + std::to_string(e.neighbourhood) + ")");
+  if (e.patch < 4 || e.patch > 256) throw ParameterError(f + "patch must be in 4..256 (got " + std::to_string(e.patch) + ")");
+}
+
 }  // namespace
+
+std::string toString(ExampleMethod m) {
+  switch (m) {
+    case ExampleMethod::FeatureGuided: return "feature-guided";
+    case ExampleMethod::Analogy: return "analogy";
+    case ExampleMethod::Quilting: return "quilting";
+  }
+  return "feature-guided";
+}
+
+ExampleMethod exampleMethodFromString(const std::string& s) {
+  for (ExampleMethod m : {ExampleMethod::FeatureGuided, ExampleMethod::Analogy, ExampleMethod::Quilting})
+    if (s == toString(m)) return m;
+  throw ParameterError("example method: unknown '" + s + "' (expected feature-guided, analogy or quilting)");
+}
+
+std::string toString(ExampleFeatures f) {
+  switch (f) {
+    case ExampleFeatures::LinesAndEdges: return "lines+edges";
+    case ExampleFeatures::Lines: return "lines";
+    case ExampleFeatures::Edges: return "edges";
+  }
+  return "lines+edges";
+}
+
+ExampleFeatures exampleFeaturesFromString(const std::string& s) {
+  for (ExampleFeatures f : {ExampleFeatures::LinesAndEdges, ExampleFeatures::Lines, ExampleFeatures::Edges})
+    if (s == toString(f)) return f;
+  throw ParameterError("example features: unknown '" + s + "' (expected lines+edges, lines or edges)");
+}
 
 Scene::Scene() {
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -152,6 +200,7 @@ void validateScene(const Scene& s) {
     throw ParameterError("shading.toon_bands must be in 1..64 (got " + std::to_string(s.shading.toonBands) + ")");
   requireAtLeast(s.shading.ambient, 0, "shading.ambient");
   if (s.shading.ambient > 1) throw ParameterError("shading.ambient must be <= 1 (got " + str(s.shading.ambient) + ")");
+  validateShadingExample(s.shading.example);
   requireAtLeast(s.geometry.smoothingRadius, 0, "geometry.smoothing_radius");
   requireAtLeast(s.geometry.curvatureSmoothing, 0, "geometry.curvature_smoothing");
   if (s.geometry.curvatureSmoothing > 20)

@@ -211,6 +211,7 @@ Scene readScene(const json& root, const std::string& file, const std::string& ba
     rs.enumeration("style", s.shading.style, shadingStyleFromString, "lambert, toon, gooch, hemisphere or flat");
     rs.integer("toon_bands", s.shading.toonBands);
     rs.number("ambient", s.shading.ambient);
+    detail::readShadingExample(rs, s.shading.example);
     rs.finish();
   }
   if (const json* v = r.find("visibility")) {
@@ -231,9 +232,9 @@ Scene readScene(const json& root, const std::string& file, const std::string& ba
   }
   if (!baseDir.empty() && fs::path(s.mesh.path).is_relative())
     s.mesh.path = (fs::path(baseDir) / s.mesh.path).lexically_normal().string();
-  std::string& paper = s.style.paper.image;
-  if (!baseDir.empty() && !paper.empty() && fs::path(paper).is_relative())
-    paper = (fs::path(baseDir) / paper).lexically_normal().string();
+  for (std::string* path : {&s.style.paper.image, &s.shading.example.style, &s.shading.example.source})
+    if (!baseDir.empty() && !path->empty() && fs::path(*path).is_relative())
+      *path = (fs::path(baseDir) / *path).lexically_normal().string();
   return s;
 }
 
@@ -362,6 +363,9 @@ std::string toJson(const Scene& s, const std::string& baseDir) {
                   {"style", toString(s.shading.style)},
                   {"toon_bands", s.shading.toonBands},
                   {"ambient", s.shading.ambient}};
+  j["shading"]["example"] = detail::shadingExampleJson(s.shading.example);
+  for (const auto& [key, path] : {std::pair{"style", &s.shading.example.style}, {"source", &s.shading.example.source}})
+    if (!path->empty()) j["shading"]["example"][key] = relativeFilePath(*path, baseDir);
   j["visibility"] = {{"offset", s.visibility.offset},
                      {"contour_offset", s.visibility.contourOffset},
                      {"refinement_steps", s.visibility.refinementSteps}};

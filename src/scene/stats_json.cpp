@@ -55,6 +55,17 @@ std::string statsJson(const RenderResult& r) {
                   {"timings_ms",
                    {{"bodies", s.bodiesMs}, {"fit", s.fitMs}, {"outline", s.outlineMs}, {"media", s.mediaMs}}}};
   }
+  if (r.example) {
+    const ExampleStats& e = *r.example;
+    const std::size_t chosen = e.coherent + e.approximate;
+    j["example"] = {{"method", e.method},
+                    {"levels", e.levels},
+                    {"level_ms", e.levelMs},
+                    {"feature_pixels", e.featurePixels},
+                    {"coherent_share", chosen ? double(e.coherent) / double(chosen) : 0.0},
+                    {"approximate_share", chosen ? double(e.approximate) / double(chosen) : 0.0},
+                    {"timings_ms", {{"features", e.featuresMs}, {"synthesis", e.synthesisMs}}}};
+  }
   ojson timings = ojson::object();
   for (const auto& [stage, ms] : r.timingsMs) timings[stage] = ms;
   j["timings_ms"] = timings;

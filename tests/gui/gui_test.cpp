@@ -659,3 +659,43 @@ TEST_F(Gui, BrushCursorIsARingOfTheBaseWidthAtThePointer) {
   EXPECT_GT(nearOuter, int(2 * radius));  // the light halo outside it
   EXPECT_EQ(outsideRing, 0);
 }
+
+// Shading from an example in the view: a preview at a reduced size first,
+// the full view size on demand, and that full size is what an export of the
+// view's size draws (the same B, lines and analogy); undo takes it away.
+TEST_F(Gui, ExampleShadingPreviewThenFullSizeMatchesTheExport) {
+  REQUIRE_XVFB();
+  const std::string script = "shading lambert\n"
+                             "view 30 15\n"
+                             "example hatching-pencil\n"
+                             "wait-strokes\n"
+                             "expect-example preview\n"
+                             "screenshot " + path("preview.png") + "\n"
+                             "example-full\n"
+                             "wait-strokes\n"
+                             "expect-example full\n"
+                             "save " + path("example.json") + "\n"
+                             "screenshot " + path("full.png") + "\n"
+                             "expect-error example " + path("missing.png") + "\n"
+                             "undo\n"
+                             "wait-strokes\n"
+                             "expect-example none\n";
+  const Outcome o = gui(script, "--stats " + quote(path("stats.json")));
+  ASSERT_EQ(o.code, 0) << o.err << o.out;
+  const photic::Scene saved = photic::loadScene(path("example.json"));
+  EXPECT_NE(saved.shading.example.style.find("hatching-pencil-style.png"), std::string::npos);
+  const auto view = nlohmann::json::parse(readFile(path("stats.json")))["view"];
+  const int x = view["x"], y = view["y"], w = view["width"], h = view["height"];
+  const Outcome cli = shell(quote(renderBinary()) + " " + quote(path("example.json")) + " --size " + std::to_string(w) +
+                            "x" + std::to_string(h) + " -o " + quote(path("export.png")));
+  ASSERT_EQ(cli.code, 0) << cli.err;
+  const photic::RasterImage shot = photic::readPng(path("full.png")), preview = photic::readPng(path("preview.png"));
+  const photic::RasterImage exported = photic::readPng(path("export.png"));
+  const auto [differing, covered] = compareViewWithExport(shot, x, y, exported, 200);
+  const auto previewDiff = compareViewWithExport(preview, x, y, exported, 200);
+  std::printf("example view %dx%d: full size %d pixels differ from the export, preview %d\n", w, h, differing,
+              previewDiff.differing);
+  EXPECT_GT(covered, w * h / 100);
+  EXPECT_LT(differing, w * h / 200) << differing << " of " << w * h << " pixels differ";
+  EXPECT_GT(previewDiff.differing, differing);  // the preview is a smaller, upscaled synthesis
+}

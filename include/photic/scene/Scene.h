@@ -140,11 +140,42 @@ struct SceneOutput {
 // A shaded render of the model under the lines (docs/shading.md): the PNG
 // composites the lines over it, the SVG carries it as a bottom raster layer
 // "shading". Lit by the scene's main light, as the PELs are.
+// Shading learned from an example (docs/synthesis.md, SPEC §6): the shaded
+// render B restyled as the example pair A : A′ shows, B′ drawn as the
+// underlay instead of B. Off while `style` is empty.
+enum class ExampleMethod { FeatureGuided, Analogy, Quilting };
+std::string toString(ExampleMethod m);
+ExampleMethod exampleMethodFromString(const std::string& s);  // "feature-guided", "analogy", "quilting"
+// Where the feature field's features come from: the model's visible lines
+// (projected exactly), Canny edges of B, or both.
+enum class ExampleFeatures { LinesAndEdges, Lines, Edges };
+std::string toString(ExampleFeatures f);
+ExampleFeatures exampleFeaturesFromString(const std::string& s);  // "lines+edges", "lines", "edges"
+
+struct SceneShadingExample {
+  std::string style;   // A′: the example drawing (PNG, JPEG); empty: no example
+  std::string source;  // A: its unfiltered version; empty: A′ smoothed (example_source.h)
+  ExampleMethod method = ExampleMethod::FeatureGuided;
+  ExampleFeatures features = ExampleFeatures::LinesAndEdges;
+  double kappaNear = 0.5, kappaFar = 25;  // feature-guided: κ on a feature and far from every one
+  double kappa = 2;                       // analogy: the global κ
+  double w = 0.2, sigma = 7;              // the feature field v = exp(−(w d)² / 2σ²), d in px at 1024
+  int levels = 0;                         // pyramid levels, 0: automatic
+  int neighbourhood = 5;                  // the analogy's window side (odd)
+  int patch = 24;                         // quilting's block side, px
+  bool colour = true;                     // B′ in A′'s colours (false: its luminance)
+  std::uint64_t seed = 1;                 // quilting's choices among near-best blocks
+
+  bool enabled() const { return !style.empty(); }
+  bool operator==(const SceneShadingExample&) const = default;
+};
+
 struct SceneShading {
   bool enabled = false;
   ShadingStyle style = ShadingStyle::Lambert;
   int toonBands = 3;   // toon: 1..64
   double ambient = 0;  // Lambert and toon: 0..1
+  SceneShadingExample example;  // applied to the shading when enabled and example.style is set
 
   bool operator==(const SceneShading&) const = default;
 };

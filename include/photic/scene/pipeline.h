@@ -16,6 +16,7 @@
 #include "photic/mesh/load.h"
 #include "photic/output/Drawing.h"
 #include "photic/scene/Scene.h"
+#include "photic/scene/example_shading.h"
 #include "photic/scene/frame.h"
 #include "photic/scene/styled.h"
 #include "photic/visibility/visibility.h"
@@ -44,6 +45,9 @@ struct RenderResult {
   std::optional<StrokeStats> strokes;
   // The style stage's counts and timings, when the scene enables it (styled.h).
   std::optional<StyleStats> style;
+  // The example shading's counts and timings, when the scene has an example
+  // (example_shading.h).
+  std::optional<ExampleStats> example;
 
   void addTiming(const std::string& stage, double ms) { timingsMs.emplace_back(stage, ms); }
 };

@@ -42,7 +42,12 @@ struct AnalogyParameters {
   double kappa = 2;            // the coherence weight where no guide gives one per pixel
   double distanceFloor = 0.1;  // the least weight w of a window pixel under a guide, 0..1
   ColourMode mode = ColourMode::Colour;  // B′: A′'s colour or its luminance
-  bool remapLuminance = true;  // match A's luminance statistics to B's before matching
+  // Match A's luminance statistics to B's before matching (Hertzmann §3.4):
+  // for A and B of different kinds (a photograph and a drawing). Off by
+  // default: the pipeline's A and B are both renders on white paper, where
+  // the global remap darkened B′ (spot in pencil hatching: mean luminance of
+  // the model 0.66 in B, 0.65 in B′ without it, 0.38 with it).
+  bool remapLuminance = false;
   int pcaDimensions = 8;       // the ANN's feature dimensions after PCA (0: no reduction), 0..64
   int annCandidates = 2;       // k nearest neighbours re-ranked under d, 1..32
   double annEpsilon = 3.0;     // the kd-tree search's ε (a (1 + ε)-approximate neighbour), 0..100

@@ -1,0 +1,33 @@
+// photic-render's example-shading flags (docs/cli.md, "Shading from an
+// example"): their values as given, and how they land in the scene's
+// shading.example.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "photic/scene/Scene.h"
+
+namespace photic::cli {
+
+struct ExampleFlags {
+  std::string style, source, method, features, kappaNear, kappaFar, kappa, w, sigma, levels, neighbourhood, patch,
+      seed;
+  bool luminance = false;
+};
+
+struct ExampleFlagInfo {
+  const char* name;
+  std::string ExampleFlags::*value;
+  const char* help;
+};
+const std::vector<ExampleFlagInfo>& exampleFlagTable();
+
+// Applies the given flags to scene.shading; --shading-example turns the
+// shading on (Lambert unless --shading says otherwise). Throws UsageError
+// naming the flag: a bad value, a missing file, or an example flag without
+// --shading-example and without an example in the scene.
+void applyExampleFlags(const ExampleFlags& f, const std::function<bool(const char*)>& given, bool shadingGiven,
+                       SceneShading& shading);
+
+}  // namespace photic::cli

@@ -1,0 +1,54 @@
+// Shading learned from an example (docs/synthesis.md, SPEC §6) in the 3D
+// pipeline: B is the scene's shaded render at the output size, the feature
+// field comes from the model's own visible lines (projected exactly) and/or
+// Canny edges of B, and B′ replaces B as the drawing's underlay, under the
+// lines and strokes. The render session runs it as a cached stage
+// ("example"); the GUI's preview worker calls the same functions at a
+// reduced size.
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "photic/core/RasterImage.h"
+#include "photic/core/vec.h"
+#include "photic/scene/Scene.h"
+#include "photic/scene/frame.h"
+#include "photic/synthesis/image.h"
+
+namespace photic {
+
+struct ExampleStats {
+  std::string method;
+  int levels = 0;
+  std::vector<double> levelMs;        // per pyramid level, coarsest first (analogy methods)
+  std::size_t coherent = 0, approximate = 0;  // finest-level candidate choices (analogy methods)
+  std::size_t featurePixels = 0;      // pixels of B marked as features
+  double featuresMs = 0, synthesisMs = 0;
+  bool cancelled = false;
+};
+
+// A and A′ as the synthesis reads them: A′ from example.style, A from
+// example.source or, without one, A′ smoothed (exampleSource). Throws
+// InputError naming a file that is missing or no image, ParameterError for
+// A and A′ of different sizes.
+struct ExamplePair {
+  FloatImage a, aPrime;
+};
+ExamplePair readExamplePair(const SceneShadingExample& example);
+
+// The frame's visible lines of every drawn type, in pixels of the frame's
+// projector scaled by `scale` (1: the output size).
+std::vector<std::vector<Vec2>> visibleFeatureLines(const Frame& frame, double scale = 1);
+
+// B′ for B (RGBA, drawn over white paper where transparent), with B's alpha:
+// it covers what B covers (the model). `lines` are the
+// feature lines in B's pixels (read when example.features has lines).
+// `progress` (optional) gets the fraction done and returns false to cancel:
+// the result is then empty and stats->cancelled set.
+RasterImage exampleShading(const RasterImage& b, const std::vector<std::vector<Vec2>>& lines, const ExamplePair& pair,
+                           const SceneShadingExample& example, ExampleStats* stats = nullptr,
+                           const std::function<bool(double)>* progress = nullptr);
+
+}  // namespace photic

@@ -8,7 +8,7 @@
 // kept, then the centre cropped); without either a synthetic pair stands
 // in, labelled "synthetic". Methods:
 // "analogy" (plain: global κ, Gaussian L2) and "feature-guided" (κ(v) and the
-// feature-weighted distance; v from the distance to B's edges). The anchor
+// feature-weighted distance; v from Canny edges of B, timed outside). The anchor
 // is ebsynth on the same files in the same run (scripts/ebsynth-anchor.sh;
 // docs/performance.md). Counters: levels, the coherent share at the finest
 // level.
@@ -22,6 +22,7 @@
 
 #include "photic/photo/photograph.h"
 #include "photic/synthesis/analogy.h"
+#include "photic/synthesis/feature_field.h"
 
 using namespace photic;
 
@@ -53,32 +54,14 @@ struct Inputs {
   std::string label;
 };
 
-// v from the distance to B's strongest luminance steps (a stand-in for the
-// stage's Canny + chamfer field: the same shape of weights).
+// The feature-guided method's maps as the pipeline makes them for an image
+// B: Canny edges of B (automatic thresholds), the 3-4 chamfer distance, v
+// and κ at their defaults, w scaled to a 1024-pixel width.
 FeatureGuide edgeGuide(const FloatImage& b) {
-  const FloatImage y = luminanceOf(b);
-  FeatureGuide g;
-  const int w = y.width, h = y.height;
-  std::vector<float> d(std::size_t(w) * std::size_t(h), 1e9f);
-  for (int j = 1; j + 1 < h; ++j)
-    for (int i = 1; i + 1 < w; ++i) {
-      const float gx = y.at(i + 1, j) - y.at(i - 1, j), gy = y.at(i, j + 1) - y.at(i, j - 1);
-      if (gx * gx + gy * gy > 0.01f) d[std::size_t(j) * std::size_t(w) + std::size_t(i)] = 0;
-    }
-  for (int pass = 0; pass < 2; ++pass)
-    for (int k = 0; k < w * h; ++k) {
-      const int idx = pass == 0 ? k : w * h - 1 - k, i = idx % w, j = idx / w, s = pass == 0 ? -1 : 1;
-      float best = d[std::size_t(idx)];
-      if (i + s >= 0 && i + s < w) best = std::min(best, d[std::size_t(idx + s)] + 1);
-      if (j + s >= 0 && j + s < h) best = std::min(best, d[std::size_t(idx + s * w)] + 1);
-      d[std::size_t(idx)] = best;
-    }
-  for (float x : d) {
-    const double v = std::exp(-(0.2 * x) * (0.2 * x) / (2 * 7.0 * 7.0));
-    g.v.push_back(float(v));
-    g.kappa.push_back(float(25 + (0.5 - 25) * v));
-  }
-  return g;
+  FeatureFieldParameters f;
+  f.w *= 1024.0 / b.width;
+  FeatureMaps maps = featureMaps(cannyFeaturePoints(b, 0, 0, 1.0), b.width, b.height, f);
+  return {std::move(maps.v), std::move(maps.kappa)};
 }
 
 const Inputs& inputs(int size) {

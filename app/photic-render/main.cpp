@@ -256,6 +256,23 @@ void writeOutputs(const Flags& f, const std::vector<Format>& formats, double dpi
   }
 }
 
+// --example-maps PREFIX: the feature-guided method's feature pixels, v and κ
+// for this render's B (the shading without the example: the session's cached
+// shading), as PREFIX-features.png, PREFIX-v.png, PREFIX-kappa.png.
+void writeExampleMaps(RenderSession& session, const Scene& scene, const std::string& prefix) {
+  if (!scene.shading.enabled || !scene.shading.example.enabled())
+    throw UsageError("--example-maps: needs --shading-example (or a scene with an example)");
+  Scene plain = scene;
+  plain.shading.example.style.clear();
+  const RenderResult b = session.render(plain);
+  const ExampleMaps maps = exampleFeatureMaps(*b.frame->shading, visibleFeatureLines(*b.frame), scene.shading.example);
+  for (const auto& [name, image] : {std::pair{"features", &maps.features}, {"v", &maps.v}, {"kappa", &maps.kappa}}) {
+    const std::string path = prefix + "-" + name + ".png";
+    writePng(*image, path);
+    std::cout << "wrote " << path << "\n";
+  }
+}
+
 }  // namespace photic::cli
 
 namespace {
@@ -321,6 +338,10 @@ int run(int argc, char** argv) {
   for (const ExampleFlagInfo& info : exampleFlagTable())
     app.add_option(info.name, f.example.*(info.value), info.help)->group("Shading from an example");
   app.add_flag("--example-luminance", f.example.luminance, "B' in the example's luminance, not its colours")
+      ->group("Shading from an example");
+  app.add_option("--example-maps", f.exampleMaps,
+                 "also write the feature pixels, v and kappa of the feature-guided method as PREFIX-features.png, "
+                 "PREFIX-v.png, PREFIX-kappa.png")
       ->group("Shading from an example");
   app.add_option("--save-scene", f.saveScene, "write the scene as rendered (JSON) to FILE");
   app.add_option("--from-image", f.fromImage,
@@ -481,6 +502,7 @@ int run(int argc, char** argv) {
   // silence: one line saying why and what to try.
   if (const auto hint = emptyDrawingHint(scene, result, session.mesh())) warn(*hint);
   writeOutputs(f, formats, dpi, scene, result);
+  if (!f.exampleMaps.empty()) writeExampleMaps(session, scene, f.exampleMaps);
   return 0;
 }
 

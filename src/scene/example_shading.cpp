@@ -2,7 +2,9 @@
 // §6, docs/synthesis.md).
 #include "photic/scene/example_shading.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "photic/core/error.h"
 #include "photic/output/Drawing.h"
@@ -28,7 +30,51 @@ RasterImage withAlphaOf(RasterImage image, const RasterImage& b) {
   return image;
 }
 
+// The feature pixels (the visible lines rasterised, Canny edges of B) and
+// the maps v and κ of the feature-guided method.
+FeatureMaps guideMaps(const FloatImage& B, const std::vector<std::vector<Vec2>>& lines,
+                      const SceneShadingExample& example, std::vector<std::uint8_t>& mask) {
+  mask.assign(std::size_t(B.width) * std::size_t(B.height), 0);
+  if (example.features != ExampleFeatures::Edges) rasterizeFeatureLines(mask, B.width, B.height, lines);
+  if (example.features != ExampleFeatures::Lines) {
+    const std::vector<std::uint8_t> edges = cannyFeaturePoints(B, 0, 0, 1.0);
+    for (std::size_t i = 0; i < mask.size(); ++i) mask[i] |= edges[i];
+  }
+  // w is for distances in pixels of a 1024-pixel-wide drawing.
+  FeatureFieldParameters f;
+  f.w = example.w * 1024.0 / B.width;
+  f.sigma = example.sigma;
+  f.kappaNear = example.kappaNear;
+  f.kappaFar = example.kappaFar;
+  return featureMaps(mask, B.width, B.height, f);
+}
+
+RasterImage greyImage(int w, int h, const std::function<double(std::size_t)>& value) {
+  RasterImage im;
+  im.width = w, im.height = h;
+  im.rgba.resize(std::size_t(w) * std::size_t(h) * 4);
+  for (std::size_t i = 0; i < std::size_t(w) * std::size_t(h); ++i) {
+    const auto g = std::uint8_t(std::lround(std::clamp(value(i), 0.0, 1.0) * 255));
+    im.rgba[4 * i] = im.rgba[4 * i + 1] = im.rgba[4 * i + 2] = g;
+    im.rgba[4 * i + 3] = 255;
+  }
+  return im;
+}
+
 }  // namespace
+
+ExampleMaps exampleFeatureMaps(const RasterImage& b, const std::vector<std::vector<Vec2>>& lines,
+                               const SceneShadingExample& example) {
+  const FloatImage B = toFloatImage(b, ColourMode::Luminance);
+  std::vector<std::uint8_t> mask;
+  const FeatureMaps maps = guideMaps(B, lines, example, mask);
+  const double span = std::max(1e-9, example.kappaFar - example.kappaNear);
+  ExampleMaps out;
+  out.features = greyImage(b.width, b.height, [&](std::size_t i) { return mask[i] ? 0.0 : 1.0; });
+  out.v = greyImage(b.width, b.height, [&](std::size_t i) { return maps.v[i]; });
+  out.kappa = greyImage(b.width, b.height, [&](std::size_t i) { return (maps.kappa[i] - example.kappaNear) / span; });
+  return out;
+}
 
 ExamplePair readExamplePair(const SceneShadingExample& example) {
   const ColourMode mode = example.colour ? ColourMode::Colour : ColourMode::Luminance;
@@ -93,20 +139,9 @@ RasterImage exampleShading(const RasterImage& b, const std::vector<std::vector<V
   FeatureGuide guide;
   if (example.method == ExampleMethod::FeatureGuided) {
     const auto t = std::chrono::steady_clock::now();
-    std::vector<std::uint8_t> mask(std::size_t(b.width) * std::size_t(b.height), 0);
-    if (example.features != ExampleFeatures::Edges) rasterizeFeatureLines(mask, b.width, b.height, lines);
-    if (example.features != ExampleFeatures::Lines) {
-      const std::vector<std::uint8_t> edges = cannyFeaturePoints(B, 0, 0, 1.0);
-      for (std::size_t i = 0; i < mask.size(); ++i) mask[i] |= edges[i];
-    }
+    std::vector<std::uint8_t> mask;
+    FeatureMaps maps = guideMaps(B, lines, example, mask);
     for (std::uint8_t m : mask) st.featurePixels += m != 0;
-    // w and σ are for distances in pixels of a 1024-pixel-wide drawing.
-    FeatureFieldParameters f;
-    f.w = example.w * 1024.0 / b.width;
-    f.sigma = example.sigma;
-    f.kappaNear = example.kappaNear;
-    f.kappaFar = example.kappaFar;
-    FeatureMaps maps = featureMaps(mask, b.width, b.height, f);
     guide.v = std::move(maps.v);
     guide.kappa = std::move(maps.kappa);
     st.featuresMs = msSince(t);

@@ -10,6 +10,7 @@
 
 #include "photic/core/error.h"
 #include "photic/synthesis/analogy.h"
+#include "photic/synthesis/feature_field.h"
 #include "photic/synthesis/pyramid.h"
 #include "synthesis_fixtures.h"
 
@@ -76,6 +77,27 @@ TEST(ImageAnalogy, LearnsAFilterFromOneExample) {
   const double learned = psnr(r.bPrime, truth), unfiltered = psnr(b, truth);
   std::printf("learned emboss: PSNR %.2f dB against F(B); B itself %.2f dB\n", learned, unfiltered);
   EXPECT_GT(learned, unfiltered + 5);
+}
+
+// The dissertation's claim on a learned filter: near features (a band of
+// 3 px round Canny edges of B) the feature-guided result is not worse than
+// plain image analogies (global κ, plain L2); PSNR against the truth F(B).
+TEST(ImageAnalogy, FeatureGuidedIsNotWorseNearFeatures) {
+  const FloatImage a = noiseImage(128, 128, 1, 21), b = noiseImage(128, 128, 1, 22);
+  const FloatImage ap = embossed(a), truth = embossed(b);
+  const std::vector<std::uint8_t> edges = cannyFeaturePoints(b, 0, 0, 1.0);
+  FeatureFieldParameters f;
+  f.w = 0.2 * 1024 / 128;
+  FeatureMaps maps = featureMaps(edges, b.width, b.height, f);
+  const std::vector<float> distance = maps.distance;
+  const FeatureGuide guide{std::move(maps.v), std::move(maps.kappa)};
+  const AnalogyResult plain = imageAnalogy(a, ap, b, AnalogyParameters{});
+  const AnalogyResult guided = imageAnalogy(a, ap, b, AnalogyParameters{}, &guide);
+  const auto band = [&](int x, int y) { return distance[std::size_t(y) * 128 + std::size_t(x)] <= 3; };
+  const double nearPlain = psnr(plain.bPrime, truth, band), nearGuided = psnr(guided.bPrime, truth, band);
+  std::printf("near features: analogy %.2f dB, feature-guided %.2f dB; whole image %.2f and %.2f dB\n", nearPlain,
+              nearGuided, psnr(plain.bPrime, truth), psnr(guided.bPrime, truth));
+  EXPECT_GE(nearGuided, nearPlain);
 }
 
 TEST(ImageAnalogy, DeterministicAndTheSameOnOneThread) {

@@ -42,6 +42,15 @@ ExamplePair readExamplePair(const SceneShadingExample& example);
 // projector scaled by `scale` (1: the output size).
 std::vector<std::vector<Vec2>> visibleFeatureLines(const Frame& frame, double scale = 1);
 
+// The feature-guided method's maps for B, as images of B's size: the
+// feature pixels (black on white), v (white = 1) and κ (white = kappaFar,
+// black = kappaNear) — to see where the shape and where the style is kept.
+struct ExampleMaps {
+  RasterImage features, v, kappa;
+};
+ExampleMaps exampleFeatureMaps(const RasterImage& b, const std::vector<std::vector<Vec2>>& lines,
+                               const SceneShadingExample& example);
+
 // B′ for B (RGBA, drawn over white paper where transparent), with B's alpha:
 // it covers what B covers (the model). `lines` are the
 // feature lines in B's pixels (read when example.features has lines).

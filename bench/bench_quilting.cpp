@@ -6,8 +6,8 @@
 // §6, shared/styles/README.md) in the folder PHOTIC_STYLIT_DIR names,
 // squeezed to size × size; without it, "synthetic": tone fields made here
 // and A′ hatched from A (fixed seed), so no file outside the repository is
-// needed. Counters: the channels of A′ and the PSNR of B′ against B's
-// luminance, a check that the run did real work.
+// needed. Counters: the channels of A′, and the candidate blocks scored
+// per call (every position of A′, for every block of B′).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -102,13 +102,6 @@ const Analogy& analogy(int size) {
   return cache.emplace(size, std::move(an)).first->second;
 }
 
-double psnrAgainstLuminance(const FloatImage& x, const FloatImage& b) {
-  const FloatImage lx = luminanceOf(x), lb = luminanceOf(b);
-  double s = 0;
-  for (std::size_t i = 0; i < lx.data.size(); ++i) s += std::pow(double(lx.data[i]) - lb.data[i], 2);
-  return 10 * std::log10(1.0 / std::max(1e-12, s / double(lx.data.size())));
-}
-
 const std::string& source() {
   static const std::string s = stylitFolder().empty() ? "synthetic" : "stylit";
   return s;
@@ -122,8 +115,10 @@ void BM_quilting(benchmark::State& state, int size) {
     out = imageQuilting(an.a, an.aPrime, an.b);
     benchmark::DoNotOptimize(out.data.data());
   }
+  // Default parameters: 24 px blocks, 4 px overlap, one pass.
+  const double perSide = std::ceil(double(size - 24) / 20) + 1, positions = size - 24 + 1;
   state.counters["channels"] = double(an.aPrime.channels);
-  state.counters["psnr_vs_B"] = psnrAgainstLuminance(out, an.b);
+  state.counters["candidates"] = perSide * perSide * positions * positions;
 }
 
 void BM_example_source(benchmark::State& state, int size) {

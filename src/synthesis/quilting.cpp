@@ -62,8 +62,8 @@ std::vector<Pass> schedule(const QuiltingParameters& p) {
   const int overlap0 = p.overlap > 0 ? p.overlap : std::max(1, p.patch / 6);
   std::vector<Pass> passes;
   for (int i = 0; i < p.iterations; ++i) {
-    // "Reduced by a third each iteration" (Efros & Freeman §3): side·(2/3)^i,
-    // never below the smallest block the parameters allow.
+    // Efros & Freeman §3 shrink the block by a third at each pass:
+    // side·(2/3)^i, never below the smallest block the parameters allow.
     const double scale = std::pow(2.0 / 3.0, i);
     const int patch = std::max(4, int(std::lround(p.patch * scale)));
     const int overlap = std::clamp(int(std::lround(overlap0 * scale)), 1, (patch - 1) / 2);
@@ -116,6 +116,8 @@ class AreaSums {
     return s_[y1 * stride_ + x1] - s_[y0 * stride_ + x1] - s_[y1 * stride_ + x0] + s_[y0 * stride_ + x0];
   }
   const double* row(int y) const { return &s_[std::size_t(y) * stride_]; }
+  const double* data() const { return s_.data(); }
+  std::size_t stride() const { return stride_; }
 
  private:
   std::size_t stride_;
@@ -199,7 +201,7 @@ class BlockError {
 
   // The error (or +∞ once above limit) given the candidate's coarse bound.
   double operator()(int cx, int cy, double limit, double coarse) const {
-    if (limit < kInf && (rejects(coarse, limit) || rejects(lowerBound(regions_[1], cx, cy), limit))) return kInf;
+    if (limit < kInf && (rejects(coarse, limit) || finerBoundRejects(cx, cy, limit))) return kInf;
     const int c = im_.aPrime.channels;
     double err = 0;
     for (int v = 0; v < b_.h; ++v) {
@@ -229,9 +231,13 @@ class BlockError {
 
   // A rectangle of the block (offset from its corner) in table `table` of
   // im_.sums, the sum of the target there, and weight / area.
+  // corner[]: the offsets of its table corners (top-left, top-right,
+  // bottom-left, bottom-right) from the candidate's top-left corner; every
+  // table has A's size, so one set of offsets serves them all.
   struct Region {
     int table, dx, dy, w, h;
     double target, weight;
+    std::ptrdiff_t corner[4];
   };
 
   // The rectangle (dx, dy, w, h) of the block cut into gx × gy cells, each
@@ -243,17 +249,25 @@ class BlockError {
         const int x0 = dx + i * w / gx, x1 = dx + (i + 1) * w / gx, y0 = dy + j * h / gy, y1 = dy + (j + 1) * h / gy;
         if (x1 <= x0 || y1 <= y0) continue;
         const double sum = regionSum(target, k, b_.x + x0, b_.y + y0, x1 - x0, y1 - y0);
-        regions_[std::size_t(level)].push_back({table, x0, y0, x1 - x0, y1 - y0, sum, weight / ((x1 - x0) * (y1 - y0))});
+        const auto stride = std::ptrdiff_t(im_.sums[0].stride());
+        regions_[std::size_t(level)].push_back({table, x0, y0, x1 - x0, y1 - y0, sum,
+                                                weight / ((x1 - x0) * (y1 - y0)),
+                                                {y0 * stride + x0, y0 * stride + x1, y1 * stride + x0, y1 * stride + x1}});
       }
   }
 
-  double lowerBound(const std::vector<Region>& level, int cx, int cy) const {
+  // Whether the partition's bound rejects the candidate; stops as soon as
+  // the partial bound does (its terms are non-negative).
+  bool finerBoundRejects(int cx, int cy, double limit) const {
+    const std::ptrdiff_t base = std::ptrdiff_t(cy) * std::ptrdiff_t(im_.sums[0].stride()) + cx;
     double lb = 0;
-    for (const Region& r : level) {
-      const double d = im_.sums[std::size_t(r.table)].sum(cx + r.dx, cy + r.dy, r.w, r.h) - r.target;
+    for (const Region& r : regions_[1]) {
+      const double* t = im_.sums[std::size_t(r.table)].data() + base;
+      const double d = (t[r.corner[3]] - t[r.corner[1]]) - (t[r.corner[2]] - t[r.corner[0]]) - r.target;
       lb += r.weight * d * d;
+      if (rejects(lb, limit)) return true;
     }
-    return lb;
+    return false;
   }
 
   const Images& im_;
@@ -284,35 +298,53 @@ Position chooseBlock(const Images& im, const Block& b, const BlockError& error, 
   double bound = kInf;
   for (const Position& q : hints)
     if (q.x >= 0 && q.y >= 0 && q.x < ncx && q.y < ncy) bound = std::min(bound, error(q.x, q.y, kInf, 0) * slack);
-  errors.assign(n, kInf);
+  errors.resize(n);
+  // Each scan fills the rows it visits and returns the best error of each.
+  std::vector<double> rowBest(static_cast<std::size_t>(ncy));
   const auto scan = [&](int stride) {
-    detail::parallelFor(std::size_t((ncy + stride - 1) / stride), 1, [&](std::size_t r) {
+    const std::size_t rows = std::size_t((ncy + stride - 1) / stride);
+    detail::parallelFor(rows, 1, [&](std::size_t r) {
       const int cy = int(r) * stride;
-      double limit = bound;
+      double limit = bound, best = kInf;
       double* e = errors.data() + std::size_t(cy) * std::size_t(ncx);
       // The row's coarse bounds go where its errors will be, then are replaced.
       error.coarseBounds(cy, ncx, e);
       for (int cx = 0; cx < ncx; cx += stride) {
         e[cx] = error(cx, cy, limit, e[cx]);
-        if (e[cx] < kInf) limit = std::min(limit, e[cx] * slack);
+        if (e[cx] < kInf) {
+          best = std::min(best, e[cx]);
+          limit = std::min(limit, e[cx] * slack);
+        }
       }
-      if (stride > 1)
-        for (int cx = 0; cx < ncx; ++cx)
-          if (cx % stride != 0) e[cx] = kInf;
+      rowBest[r] = best;
     });
+    return *std::min_element(rowBest.begin(), rowBest.begin() + std::ptrdiff_t(rows));
   };
   constexpr int kCoarseStride = 4;
-  scan(kCoarseStride);
-  bound = std::min(bound, *std::min_element(errors.begin(), errors.end()) * slack);
-  scan(1);
+  bound = std::min(bound, scan(kCoarseStride) * slack);
+  const double within = scan(1) * slack;
 
-  const double best = *std::min_element(errors.begin(), errors.end());
-  const double within = best * slack;
-  std::size_t count = 0;
-  for (double e : errors) count += e <= within ? 1 : 0;
-  std::size_t k = synthesis_detail::pickIndex(synthesis_detail::hashOf(seed, pass, blockIndex), count);
-  for (std::size_t i = 0; i < n; ++i)
-    if (errors[i] <= within && k-- == 0) return {int(i % std::size_t(ncx)), int(i / std::size_t(ncx))};
+  // The pick: the k-th candidate within tolerance in raster order, found
+  // through per-row counts (rows counted in parallel, each by one task).
+  std::vector<std::size_t> count(static_cast<std::size_t>(ncy));
+  detail::parallelFor(std::size_t(ncy), 8, [&](std::size_t r) {
+    const double* e = errors.data() + r * std::size_t(ncx);
+    std::size_t c = 0;
+    for (int cx = 0; cx < ncx; ++cx) c += e[cx] <= within ? 1 : 0;
+    count[r] = c;
+  });
+  std::size_t total = 0;
+  for (std::size_t c : count) total += c;
+  std::size_t k = synthesis_detail::pickIndex(synthesis_detail::hashOf(seed, pass, blockIndex), total);
+  for (std::size_t r = 0; r < count.size(); ++r) {
+    if (k >= count[r]) {
+      k -= count[r];
+      continue;
+    }
+    const double* e = errors.data() + r * std::size_t(ncx);
+    for (int cx = 0; cx < ncx; ++cx)
+      if (e[cx] <= within && k-- == 0) return {cx, int(r)};
+  }
   return {0, 0};  // not reached: the best candidate is always within
 }
 

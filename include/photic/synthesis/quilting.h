@@ -40,9 +40,11 @@ struct QuiltingParameters {
 
 // B′ for A : A′ :: B : B′ — B's size, A′'s channels. a and b (1 or 3
 // channels) are compared by luminance; aPrime has 1 or 3 channels and the
-// size of a. Every block position of A′ is searched (stride 1, the errors
-// summed directly, candidates split across threads, with exact
-// partial-sum rejection). Throws ParameterError naming the field for a bad
+// size of a. Every block position of A′ is searched (stride 1): the errors
+// are summed directly, row by row, over candidates split across threads, and
+// a candidate is dropped as soon as a lower bound (from summed-area tables)
+// or its partial sum proves it cannot be picked, so the result is that of
+// the exhaustive search. Throws ParameterError naming the field for a bad
 // parameter or image.
 FloatImage imageQuilting(const FloatImage& a, const FloatImage& aPrime, const FloatImage& b,
                          const QuiltingParameters& p = {});

@@ -214,4 +214,9 @@ TEST(Quilting, BadParametersNameTheField) {
   p.iterations = 5;
   p.tolerance = 0;
   EXPECT_EQ(errorOf(a, aPrime, b, p), "");
+  // B smaller than one block: a single clipped block.
+  const FloatImage tiny = imageQuilting(a, aPrime, texture(10, 7, 4));
+  EXPECT_EQ(tiny.width, 10);
+  EXPECT_EQ(tiny.height, 7);
+  EXPECT_EQ(tiny.channels, 3);
 }

@@ -1,12 +1,13 @@
-// synthesis_quilting/<size> (label: the inputs): imageQuilting (docs/synthesis-quilting.md) with
-// the default parameters, A, A′ and B all size × size, one call per
-// repetition. synthesis_example_source/<size>: exampleSource (the default
-// Perona–Malik diffusion) on that A′. Inputs: the StyLit set (A the source
-// scene's full render, A′ the artist's drawing, B the target's render; SPEC
-// §6, shared/styles/README.md) in the folder PHOTIC_STYLIT_DIR names,
-// squeezed to size × size; without it, "synthetic": tone fields made here
-// and A′ hatched from A (fixed seed), so no file outside the repository is
-// needed. Counters: the channels of A′, and the candidate blocks scored
+// synthesis_quilting/<size> (label: the inputs): imageQuilting
+// (docs/synthesis-quilting.md) with the default parameters, A, A′ and B all
+// size × size, one call per repetition. synthesis_example_source/<size>:
+// exampleSource (the default Perona–Malik diffusion) on that A′. Inputs: the
+// StyLit set (A the source scene's full render, A′ the artist's drawing, B
+// the target's render; SPEC §6, shared/styles/README.md) from
+// $PHOTIC_STYLIT_DIR or the folders bench_synthesis.cpp tries, the central
+// square resized to size × size; without one, "synthetic": tone fields made
+// here and A′ hatched from A (fixed seed), so no file outside the repository
+// is needed. Counters: the channels of A′, and the candidate blocks scored
 // per call (every position of A′, for every block of B′).
 #include <benchmark/benchmark.h>
 
@@ -18,6 +19,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "photic/photo/photograph.h"
 #include "photic/synthesis/example_source.h"
@@ -79,9 +81,15 @@ FloatImage squeezed(const std::string& path, int size) {
   return toFloatImage(resizePhotograph(square, size), ColourMode::Colour);
 }
 
+// $PHOTIC_STYLIT_DIR, else where bench_synthesis.cpp looks; "" for none.
 std::string stylitFolder() {
-  const char* dir = std::getenv("PHOTIC_STYLIT_DIR");
-  return dir && std::filesystem::is_regular_file(std::string(dir) + "/source_style.png") ? dir : "";
+  std::vector<std::string> dirs;
+  if (const char* e = std::getenv("PHOTIC_STYLIT_DIR")) dirs.push_back(e);
+  for (const char* d : {"../shared/styles/stylit", "../../shared/styles/stylit", "/work/shared/styles/stylit"})
+    dirs.push_back(d);
+  for (const std::string& d : dirs)
+    if (std::filesystem::is_regular_file(d + "/source_style.png")) return d;
+  return "";
 }
 
 const Analogy& analogy(int size) {

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "../core/number_text.h"
+#include "../core/opencv_lock.h"
 #include "../core/parallel.h"
-#include "../photo/opencv_images.h"
 #include "photic/core/error.h"
 
 namespace photic {
@@ -186,7 +186,7 @@ FloatImage domainTransform(const FloatImage& aPrime, const ExampleSourceParamete
         bgr.at<cv::Vec3b>(y, x)[k] = std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255));
       }
   {
-    const std::lock_guard<std::mutex> lock(detail::openCvMutex());  // docs/photo.md: one OpenCV caller at a time
+    const std::lock_guard<std::mutex> lock(detail::openCvMutex());  // src/core/opencv_lock.h: one caller at a time
     cv::edgePreservingFilter(bgr, out, p.normalizedConvolution ? cv::NORMCONV_FILTER : cv::RECURS_FILTER,
                              float(p.sigmaS), float(p.sigmaR));
   }

@@ -250,9 +250,10 @@ class BlockError {
         if (x1 <= x0 || y1 <= y0) continue;
         const double sum = regionSum(target, k, b_.x + x0, b_.y + y0, x1 - x0, y1 - y0);
         const auto stride = std::ptrdiff_t(im_.sums[0].stride());
+        const std::ptrdiff_t top = y0 * stride, bottom = y1 * stride;
         regions_[std::size_t(level)].push_back({table, x0, y0, x1 - x0, y1 - y0, sum,
                                                 weight / ((x1 - x0) * (y1 - y0)),
-                                                {y0 * stride + x0, y0 * stride + x1, y1 * stride + x0, y1 * stride + x1}});
+                                                {top + x0, top + x1, bottom + x0, bottom + x1}});
       }
   }
 

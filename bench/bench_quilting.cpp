@@ -1,5 +1,5 @@
 // synthesis_quilting/<size> (label: the inputs): imageQuilting
-// (docs/synthesis-quilting.md) with the default parameters, A, A′ and B all
+// (docs/synthesis.md ("Image quilting")) with the default parameters, A, A′ and B all
 // size × size, one call per repetition. synthesis_example_source/<size>:
 // exampleSource (the default Perona–Malik diffusion) on that A′. Inputs: the
 // StyLit set (A the source scene's full render, A′ the artist's drawing, B

@@ -1,6 +1,6 @@
 // exampleSource (SPEC §6: A from A′ by an edge-preserving smoothing): the
 // hatching goes, the tone per block and a step edge stay; OpenCV's domain
-// transform, the alternative measured in docs/synthesis-example-source.md,
+// transform, the alternative measured in docs/synthesis.md ("The example source"),
 // keeps the strokes; bad parameters name their field.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -93,7 +93,7 @@ std::string errorOf(const FloatImage& im, const ExampleSourceParameters& p) {
 }  // namespace
 
 // On the defaults the hatching's local variance falls by more than 100×
-// (measured: docs/synthesis-example-source.md), while every 32 × 32 block
+// (measured: docs/synthesis.md ("The example source")), while every 32 × 32 block
 // keeps its mean tone within 0.03: diffusion only moves ink around inside
 // a tone region, it neither adds nor removes it.
 TEST(ExampleSource, RemovesHatchingKeepsTone) {

@@ -2,7 +2,7 @@
 // (SPEC §6: "an edge-preserving smoothing (anisotropic diffusion or a
 // similar smart blur)"). A should keep A′'s tone and its big shapes and lose
 // the strokes, so that matching A against B compares shading, not hatching.
-// docs/synthesis-example-source.md gives the measurements behind the default.
+// docs/synthesis.md ("The example source") gives the measurements behind the default.
 #pragma once
 #include "photic/synthesis/image.h"
 

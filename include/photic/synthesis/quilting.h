@@ -3,7 +3,7 @@
 // square blocks of the style example A′, each chosen so that it agrees with
 // what is already placed in its overlaps and so that A's block (under A′'s)
 // looks like B's block there (the correspondence map: luminance of A and B).
-// docs/synthesis-quilting.md describes the method, the defaults and costs.
+// docs/synthesis.md ("Image quilting") describes the method, the defaults and costs.
 #pragma once
 #include <cstdint>
 

@@ -23,6 +23,8 @@ const std::vector<ExampleFlagInfo>& exampleFlagTable() {
       {"--example-neighbourhood", &F::neighbourhood, "analogy window side, odd 3..11 (default 5)"},
       {"--example-patch", &F::patch, "quilting block side in px, 4..256 (default 24)"},
       {"--example-seed", &F::seed, "quilting's seed (default 1)"},
+      {"--feature-lines", &F::featureLines,
+       "feature lines of your own, 'X,Y X,Y ...;X,Y ...' in pixels of a 1024-wide drawing (added to the scene's)"},
   };
   return table;
 }
@@ -44,7 +46,8 @@ void applyExampleFlags(const ExampleFlags& f, const std::function<bool(const cha
   if (!e.enabled()) {
     for (const ExampleFlagInfo& info : exampleFlagTable())
       if (given(info.name)) throw UsageError(std::string(info.name) + ": needs --shading-example");
-    if (f.luminance) throw UsageError("--example-luminance: needs --shading-example");
+    if (f.luminance || f.remap)
+      throw UsageError(std::string(f.luminance ? "--example-luminance" : "--example-remap") + ": needs --shading-example");
     return;
   }
   if (given("--example-source")) e.source = existingFile(f.source, "--example-source");
@@ -66,6 +69,19 @@ void applyExampleFlags(const ExampleFlags& f, const std::function<bool(const cha
   if (given("--example-patch")) e.patch = wholeNumber(f.patch, "--example-patch", 4, 256);
   if (given("--example-seed")) e.seed = std::uint64_t(wholeNumber(f.seed, "--example-seed", 0, 2147483647));
   if (f.luminance) e.colour = false;
+  if (f.remap) e.remapLuminance = true;
+  if (given("--feature-lines")) {
+    for (const std::string& line : split(f.featureLines, ';')) {
+      std::vector<Vec2> points;
+      for (const std::string& pt : split(line, ' ')) {
+        if (pt.empty()) continue;
+        const std::vector<double> xy = numbers(pt, "--feature-lines", 2, 2, "X,Y points (pixels at 1024)");
+        points.push_back({xy[0], xy[1]});
+      }
+      checked("--feature-lines", 0, points.size() >= 2, ("lines of two points or more (got '" + line + "')").c_str());
+      e.featureLines.push_back(std::move(points));
+    }
+  }
 }
 
 }  // namespace photic::cli

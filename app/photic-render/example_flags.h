@@ -12,8 +12,8 @@ namespace photic::cli {
 
 struct ExampleFlags {
   std::string style, source, method, features, kappaNear, kappaFar, kappa, w, sigma, levels, neighbourhood, patch,
-      seed;
-  bool luminance = false;
+      seed, featureLines;
+  bool luminance = false, remap = false;
 };
 
 struct ExampleFlagInfo {

@@ -339,6 +339,9 @@ int run(int argc, char** argv) {
     app.add_option(info.name, f.example.*(info.value), info.help)->group("Shading from an example");
   app.add_flag("--example-luminance", f.example.luminance, "B' in the example's luminance, not its colours")
       ->group("Shading from an example");
+  app.add_flag("--example-remap", f.example.remap,
+               "remap A's luminance to B's mean and deviation (for an example unlike the render, e.g. a photograph)")
+      ->group("Shading from an example");
   app.add_option("--example-maps", f.exampleMaps,
                  "also write the feature pixels, v and kappa of the feature-guided method as PREFIX-features.png, "
                  "PREFIX-v.png, PREFIX-kappa.png")

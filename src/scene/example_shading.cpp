@@ -36,6 +36,11 @@ FeatureMaps guideMaps(const FloatImage& B, const std::vector<std::vector<Vec2>>&
                       const SceneShadingExample& example, std::vector<std::uint8_t>& mask) {
   mask.assign(std::size_t(B.width) * std::size_t(B.height), 0);
   if (example.features != ExampleFeatures::Edges) rasterizeFeatureLines(mask, B.width, B.height, lines);
+  // The user's own lines, given at a 1024-pixel width, count whatever the source.
+  std::vector<std::vector<Vec2>> drawn = example.featureLines;
+  for (auto& line : drawn)
+    for (Vec2& p : line) p = p * (B.width / 1024.0);
+  rasterizeFeatureLines(mask, B.width, B.height, drawn);
   if (example.features != ExampleFeatures::Lines) {
     const std::vector<std::uint8_t> edges = cannyFeaturePoints(B, 0, 0, 1.0);
     for (std::size_t i = 0; i < mask.size(); ++i) mask[i] |= edges[i];
@@ -136,6 +141,7 @@ RasterImage exampleShading(const RasterImage& b, const std::vector<std::vector<V
   p.neighbourhood = example.neighbourhood;
   p.kappa = example.kappa;
   p.mode = mode;
+  p.remapLuminance = example.remapLuminance;
   FeatureGuide guide;
   if (example.method == ExampleMethod::FeatureGuided) {
     const auto t = std::chrono::steady_clock::now();

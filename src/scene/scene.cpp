@@ -139,38 +139,36 @@ void validateShadingExample(const SceneShadingExample& e) {
   if (e.neighbourhood < 3 || e.neighbourhood > 11 || e.neighbourhood % 2 == 0)
     throw ParameterError(f + "neighbourhood must be odd, 3..11 (got " + std::to_string(e.neighbourhood) + ")");
   if (e.patch < 4 || e.patch > 256) throw ParameterError(f + "patch must be in 4..256 (got " + std::to_string(e.patch) + ")");
+  for (std::size_t i = 0; i < e.featureLines.size(); ++i)
+    for (const Vec2& p : e.featureLines[i])
+      if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        throw ParameterError(f + "feature_lines[" + std::to_string(i) + "] has a point that is not finite");
 }
 
 }  // namespace
 
-std::string toString(ExampleMethod m) {
-  switch (m) {
-    case ExampleMethod::FeatureGuided: return "feature-guided";
-    case ExampleMethod::Analogy: return "analogy";
-    case ExampleMethod::Quilting: return "quilting";
-  }
-  return "feature-guided";
+namespace {
+
+// The names of the example's enumerations, in the order of their values.
+constexpr const char* kExampleMethods[] = {"feature-guided", "analogy", "quilting"};
+constexpr const char* kExampleFeatures[] = {"lines+edges", "lines", "edges"};
+
+template <class Enum, std::size_t N>
+Enum fromName(const std::string& s, const char* const (&names)[N], const char* what, const char* expected) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (s == names[i]) return Enum(i);
+  throw ParameterError(std::string(what) + ": unknown '" + s + "' (expected " + expected + ")");
 }
 
+}  // namespace
+
+std::string toString(ExampleMethod m) { return kExampleMethods[std::size_t(m)]; }
 ExampleMethod exampleMethodFromString(const std::string& s) {
-  for (ExampleMethod m : {ExampleMethod::FeatureGuided, ExampleMethod::Analogy, ExampleMethod::Quilting})
-    if (s == toString(m)) return m;
-  throw ParameterError("example method: unknown '" + s + "' (expected feature-guided, analogy or quilting)");
+  return fromName<ExampleMethod>(s, kExampleMethods, "example method", "feature-guided, analogy or quilting");
 }
-
-std::string toString(ExampleFeatures f) {
-  switch (f) {
-    case ExampleFeatures::LinesAndEdges: return "lines+edges";
-    case ExampleFeatures::Lines: return "lines";
-    case ExampleFeatures::Edges: return "edges";
-  }
-  return "lines+edges";
-}
-
+std::string toString(ExampleFeatures f) { return kExampleFeatures[std::size_t(f)]; }
 ExampleFeatures exampleFeaturesFromString(const std::string& s) {
-  for (ExampleFeatures f : {ExampleFeatures::LinesAndEdges, ExampleFeatures::Lines, ExampleFeatures::Edges})
-    if (s == toString(f)) return f;
-  throw ParameterError("example features: unknown '" + s + "' (expected lines+edges, lines or edges)");
+  return fromName<ExampleFeatures>(s, kExampleFeatures, "example features", "lines+edges, lines or edges");
 }
 
 Scene::Scene() {

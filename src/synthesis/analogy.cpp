@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <unordered_map>
 #include <string>
 
 #include "../core/number_text.h"
@@ -240,6 +242,36 @@ AnalogyResult imageAnalogy(const FloatImage& a, const FloatImage& aPrime, const 
         pca.project(in.data(), &points[(y * std::size_t(Ak.w) + std::size_t(x)) * std::size_t(reduced)]);
       }
     });
+    // Equal features are kept once (the first in scan-line order): a blank
+    // background makes thousands of equal points, which a kd-tree cannot
+    // split, so every query landing there would scan them all.
+    std::vector<std::int32_t> pixelOf;
+    {
+      std::vector<float> unique;
+      std::unordered_map<std::uint64_t, std::vector<std::int32_t>> seen;
+      const std::size_t d = std::size_t(reduced);
+      for (std::size_t i = 0; i < aCount; ++i) {
+        const float* f0 = &points[i * d];
+        std::uint64_t h = 1469598103934665603ull;
+        for (std::size_t c = 0; c < d; ++c) {
+          std::uint32_t bits;
+          std::memcpy(&bits, &f0[c], sizeof bits);
+          h = (h ^ bits) * 1099511628211ull;
+        }
+        std::vector<std::int32_t>& bucket = seen[h];
+        bool duplicate = false;
+        for (std::int32_t u : bucket)
+          if (std::equal(f0, f0 + d, &unique[std::size_t(u) * d])) {
+            duplicate = true;
+            break;
+          }
+        if (duplicate) continue;
+        bucket.push_back(std::int32_t(pixelOf.size()));
+        pixelOf.push_back(std::int32_t(i));
+        unique.insert(unique.end(), f0, f0 + d);
+      }
+      points = std::move(unique);
+    }
     const FeatureIndex index(std::move(points), reduced);
     // Queried at every `stride`-th pixel in x and y; the pixels between take
     // the candidates of the query point at or before them, shifted by their
@@ -252,8 +284,9 @@ AnalogyResult imageAnalogy(const FloatImage& a, const FloatImage& aPrime, const 
       for (int gx = 0; gx < gw; ++gx) {
         annFeature(m.b, fine, coarse, gx * stride, int(gy) * stride, in.data());
         pca.project(in.data(), q.data());
-        index.nearest(q.data(), kNear, float(params.annEpsilon),
-                      &near[(gy * std::size_t(gw) + std::size_t(gx)) * std::size_t(kNear)]);
+        std::int32_t* found = &near[(gy * std::size_t(gw) + std::size_t(gx)) * std::size_t(kNear)];
+        const int n = index.nearest(q.data(), kNear, float(params.annEpsilon), found);
+        for (int c = 0; c < n; ++c) found[c] = pixelOf[std::size_t(found[c])];
       }
     });
 

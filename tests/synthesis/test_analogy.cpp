@@ -11,6 +11,7 @@
 #include "photic/core/error.h"
 #include "photic/synthesis/analogy.h"
 #include "photic/synthesis/feature_field.h"
+#include "photic/synthesis/quilting.h"
 #include "photic/synthesis/pyramid.h"
 #include "synthesis_fixtures.h"
 
@@ -81,7 +82,8 @@ TEST(ImageAnalogy, LearnsAFilterFromOneExample) {
 
 // The dissertation's claim on a learned filter: near features (a band of
 // 3 px round Canny edges of B) the feature-guided result is not worse than
-// plain image analogies (global κ, plain L2); PSNR against the truth F(B).
+// plain image analogies (global κ, plain L2); PSNR against the truth F(B),
+// with image quilting's beside them.
 TEST(ImageAnalogy, FeatureGuidedIsNotWorseNearFeatures) {
   const FloatImage a = noiseImage(128, 128, 1, 21), b = noiseImage(128, 128, 1, 22);
   const FloatImage ap = embossed(a), truth = embossed(b);
@@ -95,8 +97,13 @@ TEST(ImageAnalogy, FeatureGuidedIsNotWorseNearFeatures) {
   const AnalogyResult guided = imageAnalogy(a, ap, b, AnalogyParameters{}, &guide);
   const auto band = [&](int x, int y) { return distance[std::size_t(y) * 128 + std::size_t(x)] <= 3; };
   const double nearPlain = psnr(plain.bPrime, truth, band), nearGuided = psnr(guided.bPrime, truth, band);
-  std::printf("near features: analogy %.2f dB, feature-guided %.2f dB; whole image %.2f and %.2f dB\n", nearPlain,
-              nearGuided, psnr(plain.bPrime, truth), psnr(guided.bPrime, truth));
+  QuiltingParameters q;
+  q.patch = 12;
+  const FloatImage quilt = imageQuilting(a, ap, b, q);
+  std::printf("PSNR against F(B), near features / whole image: analogy %.2f / %.2f dB, feature-guided %.2f / %.2f dB, "
+              "quilting %.2f / %.2f dB\n",
+              nearPlain, psnr(plain.bPrime, truth), nearGuided, psnr(guided.bPrime, truth), psnr(quilt, truth, band),
+              psnr(quilt, truth));
   EXPECT_GE(nearGuided, nearPlain);
 }
 

@@ -164,7 +164,11 @@ struct SceneShadingExample {
   int neighbourhood = 5;                  // the analogy's window side (odd)
   int patch = 24;                         // quilting's block side, px
   bool colour = true;                     // B′ in A′'s colours (false: its luminance)
+  bool remapLuminance = false;            // A's luminance remapped to B's mean and deviation (Hertzmann §3.4)
   std::uint64_t seed = 1;                 // quilting's choices among near-best blocks
+  // Feature lines the user draws, added to the field's features: polylines
+  // in pixels of a 1024-pixel-wide drawing (scaled with the output width).
+  std::vector<std::vector<Vec2>> featureLines;
 
   bool enabled() const { return !style.empty(); }
   bool operator==(const SceneShadingExample&) const = default;

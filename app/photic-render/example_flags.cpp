@@ -1,8 +1,11 @@
 #include "example_flags.h"
 
 #include <filesystem>
+#include <iostream>
 
 #include "parse.h"
+#include "photic/output/writers.h"
+#include "photic/scene/example_shading.h"
 
 namespace photic::cli {
 
@@ -81,6 +84,23 @@ void applyExampleFlags(const ExampleFlags& f, const std::function<bool(const cha
       checked("--feature-lines", 0, points.size() >= 2, ("lines of two points or more (got '" + line + "')").c_str());
       e.featureLines.push_back(std::move(points));
     }
+  }
+}
+
+// --example-maps PREFIX: the feature-guided method's feature pixels, v and κ
+// for this render's B (the shading without the example: the session's cached
+// shading), as PREFIX-features.png, PREFIX-v.png, PREFIX-kappa.png.
+void writeExampleMaps(RenderSession& session, const Scene& scene, const std::string& prefix) {
+  if (!scene.shading.enabled || !scene.shading.example.enabled())
+    throw UsageError("--example-maps: needs --shading-example (or a scene with an example)");
+  Scene plain = scene;
+  plain.shading.example.style.clear();
+  const RenderResult b = session.render(plain);
+  const ExampleMaps maps = exampleFeatureMaps(*b.frame->shading, visibleFeatureLines(*b.frame), scene.shading.example);
+  for (const auto& [name, image] : {std::pair{"features", &maps.features}, {"v", &maps.v}, {"kappa", &maps.kappa}}) {
+    const std::string path = prefix + "-" + name + ".png";
+    writePng(*image, path);
+    std::cout << "wrote " << path << "\n";
   }
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "photic/scene/Scene.h"
+#include "photic/scene/pipeline.h"
 
 namespace photic::cli {
 
@@ -29,5 +30,9 @@ const std::vector<ExampleFlagInfo>& exampleFlagTable();
 // --shading-example and without an example in the scene.
 void applyExampleFlags(const ExampleFlags& f, const std::function<bool(const char*)>& given, bool shadingGiven,
                        SceneShading& shading);
+
+// --example-maps PREFIX: the feature-guided method's feature pixels, v and κ
+// for the scene's B, as PREFIX-features.png, PREFIX-v.png, PREFIX-kappa.png.
+void writeExampleMaps(RenderSession& session, const Scene& scene, const std::string& prefix);
 
 }  // namespace photic::cli

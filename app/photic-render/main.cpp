@@ -256,23 +256,6 @@ void writeOutputs(const Flags& f, const std::vector<Format>& formats, double dpi
   }
 }
 
-// --example-maps PREFIX: the feature-guided method's feature pixels, v and κ
-// for this render's B (the shading without the example: the session's cached
-// shading), as PREFIX-features.png, PREFIX-v.png, PREFIX-kappa.png.
-void writeExampleMaps(RenderSession& session, const Scene& scene, const std::string& prefix) {
-  if (!scene.shading.enabled || !scene.shading.example.enabled())
-    throw UsageError("--example-maps: needs --shading-example (or a scene with an example)");
-  Scene plain = scene;
-  plain.shading.example.style.clear();
-  const RenderResult b = session.render(plain);
-  const ExampleMaps maps = exampleFeatureMaps(*b.frame->shading, visibleFeatureLines(*b.frame), scene.shading.example);
-  for (const auto& [name, image] : {std::pair{"features", &maps.features}, {"v", &maps.v}, {"kappa", &maps.kappa}}) {
-    const std::string path = prefix + "-" + name + ".png";
-    writePng(*image, path);
-    std::cout << "wrote " << path << "\n";
-  }
-}
-
 }  // namespace photic::cli
 
 namespace {

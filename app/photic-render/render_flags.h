@@ -37,8 +37,6 @@ void warn(const std::string& message);
 // Every -o, then --save-scene and --stats: each written atomically.
 void writeOutputs(const Flags& f, const std::vector<Format>& formats, double dpi, const Scene& scene,
                   RenderResult& result);
-// --example-maps PREFIX: the example's feature pixels, v and κ as images.
-void writeExampleMaps(RenderSession& session, const Scene& scene, const std::string& prefix);
 // --from-image: a photograph's edges as DBSC strokes in a medium
 // (scene/photo_drawing.h); the scene (INPUT, if given) supplies strokes and style.
 int drawFromImage(const Flags& f, CLI::App& app, const std::vector<Format>& formats, double dpi);

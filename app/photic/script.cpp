@@ -147,6 +147,30 @@ void ScriptRunner::step(Ui& ui, AppState& state) {
   }
 }
 
+double ScriptRunner::number(const std::string& text) const {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(v)) fail("'" + text + "' is not a number");
+  return v;
+}
+
+int ScriptRunner::integer(const std::string& text) const {
+  const double v = number(text);
+  if (v != std::floor(v)) fail("'" + text + "' is not a whole number");
+  return static_cast<int>(v);
+}
+
+bool ScriptRunner::onOff(const std::string& text) const {
+  if (text == "on" || text == "yes") return true;
+  if (text == "off" || text == "no") return false;
+  fail("expected on or off (got '" + text + "')");
+}
+
 void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
   Document& document = s.document;
   ViewState& view = s.view;
@@ -156,27 +180,6 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
   const std::string& c = w[0];
   auto need = [&](std::size_t n, const char* usage) {
     if (w.size() != n + 1) fail(std::string("usage: ") + usage);
-  };
-  auto number = [&](const std::string& text) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(text, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used != text.size() || !std::isfinite(v)) fail("'" + text + "' is not a number");
-    return v;
-  };
-  auto integer = [&](const std::string& text) {
-    const double v = number(text);
-    if (v != std::floor(v)) fail("'" + text + "' is not a whole number");
-    return static_cast<int>(v);
-  };
-  auto onOff = [&](const std::string& text) {
-    if (text == "on" || text == "yes") return true;
-    if (text == "off" || text == "no") return false;
-    fail("expected on or off (got '" + text + "')");
   };
   auto lightIndex = [&](const std::string& text) {
     const int n = integer(text);
@@ -194,7 +197,9 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
     actions_.push_back([&ui, &s, button, to] { pointerRelease(ui, s, button, to); });
   };
 
-  if (c == "expect-error") {
+  if (runShadingCommand(s, w)) {
+    // style, example and their expectations (script_shading.cpp)
+  } else if (c == "expect-error") {
     // The inner command must fail (an exception or an error banner); the
     // script goes on, and the scene must be as it was (checked by later lines).
     // An exception becomes the banner the window would show.
@@ -330,74 +335,6 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
       for (std::string k; std::getline(in, k, ',');) p.levels.push_back(integer(k));
     } else fail("unknown strokes setting '" + w[1] + "'");
     setStrokes(s, next, "Strokes (script)");
-  } else if (c == "style") {
-    // style on|off, or style medium|grade|width|pressure|paper VALUE, or
-    // style thickness|modifier NAME on|off: the Style panel's edits.
-    if (w.size() < 2 || w.size() > 4)
-      fail("usage: style on|off | style medium|grade|width|pressure|paper|paper-image VALUE | style thickness|modifier NAME on|off");
-    SceneStyle next = document.scene().style;
-    if (w.size() == 2) next.enabled = onOff(w[1]);
-    else if (w[1] == "medium") next.medium = mediumFromString(w[2]);
-    else if (w[1] == "grade") next.grade = pencilGradeFromString(w[2]);
-    else if (w[1] == "width") next.thickness.constant.width = number(w[2]);
-    else if (w[1] == "pressure") next.pressure = number(w[2]);
-    else if (w[1] == "paper") next.paper.kind = w[2], next.paper.image.clear();
-    else if (w[1] == "paper-image") {
-      setPaperImage(s, w[2]);
-      return;
-    }
-    else if (w[1] == "thickness" && w.size() == 4) setEnabled(next.thickness, thicknessSchemeFromString(w[2]), onOff(w[3]));
-    else if (w[1] == "modifier" && w.size() == 4) setEnabled(next.modifiers, strokeModifierFromString(w[2]), onOff(w[3]));
-    else fail("unknown style setting '" + w[1] + "'");
-    setStyle(s, next, "Style (script)");
-  } else if (c == "example") {
-    // example none | example NAME (a bundled pair) | example STYLE.png [SOURCE.png]
-    if (w.size() < 2 || w.size() > 3) fail("usage: example none | example NAME | example STYLE.png [SOURCE.png]");
-    if (w[1] == "none") {
-      SceneShadingExample e = document.scene().shading.example;
-      e.style.clear(), e.source.clear();
-      setExample(s, e, "No shading example");
-      return;
-    }
-    for (const BundledExample& b : bundledExamples())
-      if (b.name == w[1] && w.size() == 2) return setExampleFile(s, b.style, b.source);
-    setExampleFile(s, w[1], w.size() == 3 ? w[2] : "");
-  } else if (c == "example-set") {
-    need(2, "example-set method|features|kappa-near|kappa-far|kappa|w|sigma|patch|levels|colour VALUE");
-    SceneShadingExample e = document.scene().shading.example;
-    if (w[1] == "method") e.method = exampleMethodFromString(w[2]);
-    else if (w[1] == "features") e.features = exampleFeaturesFromString(w[2]);
-    else if (w[1] == "kappa-near") e.kappaNear = number(w[2]);
-    else if (w[1] == "kappa-far") e.kappaFar = number(w[2]);
-    else if (w[1] == "kappa") e.kappa = number(w[2]);
-    else if (w[1] == "w") e.w = number(w[2]);
-    else if (w[1] == "sigma") e.sigma = number(w[2]);
-    else if (w[1] == "patch") e.patch = integer(w[2]);
-    else if (w[1] == "levels") e.levels = integer(w[2]);
-    else if (w[1] == "colour") e.colour = onOff(w[2]);
-    else fail("unknown example setting '" + w[1] + "'");
-    setExample(s, e, "Example (script)");
-  } else if (c == "example-full") {
-    requestFullExample(s);
-  } else if (c == "expect-example") {
-    // expect-example none|preview|full: what the view's underlay is.
-    need(1, "expect-example none|preview|full");
-    const ViewState::Example& e = view.example;
-    const bool drawn = view.render.result && view.render.result->drawing.underlay && e.key;
-    const bool full = drawn && e.key->width == view.viewport.width && e.key->height == view.viewport.height;
-    const std::string is = !drawn ? "none" : full ? "full" : "preview";
-    if (is != w[1]) fail("expected the view's example shading " + w[1] + ", it is " + is);
-  } else if (c == "expect-bodies") {
-    // expect-bodies none|some|N [media]: filled DBSC outlines in the view's
-    // drawing; with "media", some layer must also carry a media image.
-    if (w.size() != 2 && !(w.size() == 3 && w[2] == "media")) fail("usage: expect-bodies none|some|N [media]");
-    std::size_t n = 0;
-    bool media = false;
-    if (view.render.result)
-      for (const DrawingLayer& l : view.render.result->drawing.layers) n += l.shapes.size(), media |= bool(l.media);
-    const bool ok = w[1] == "none" ? n == 0 : w[1] == "some" ? n > 0 : int(n) == integer(w[1]);
-    if (!ok) fail("expected " + w[1] + " bodies in the view, found " + std::to_string(n));
-    if (w.size() > 2 && w[2] == "media" && !media) fail("expected a media layer in the view, found none");
   } else if (c == "wait-strokes") {
     waitingStrokes_ = true;
   } else if (c == "cancel-strokes") {

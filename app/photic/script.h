@@ -48,6 +48,12 @@ class ScriptRunner {
   [[noreturn]] void fail(const std::string& message) const;
   Vec2 pixel(Viewport viewport, const std::string& x, const std::string& y) const;
   void waitForLight(bool quietly);
+  double number(const std::string& text) const;
+  int integer(const std::string& text) const;
+  bool onOff(const std::string& text) const;
+  // style, example and their expectations (script_shading.cpp); false when
+  // w[0] is none of them.
+  bool runShadingCommand(AppState& s, const std::vector<std::string>& w);
 
   std::string path_;
   std::vector<Line> lines_;

@@ -1,5 +1,6 @@
 #include "export_job.h"
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
 
@@ -8,8 +9,9 @@
 
 namespace photic::gui {
 
-// The strokes stage reports its fraction; the render's other stages do not,
-// so the bar moves through the strokes and then jumps to the writing.
+// The strokes stage and the example shading report their fractions; the
+// render's other stages do not, so the bar moves through those and then
+// jumps to the writing.
 constexpr double kRenderShare = 0.9;
 
 ExportJob::ExportJob() : session_(std::make_shared<RenderSession>()) {}
@@ -25,8 +27,10 @@ void ExportJob::start(Scene scene, std::string path) {
     ExportOutcome out;
     out.path = path;
     catchInto(out.error, [&] {
+      // The strokes and then the example shading report 0 … 1 each: the bar
+      // keeps the furthest, so it never runs backwards.
       const std::function<bool(double)> progress = [this](double f) {
-        job_.setProgress(kRenderShare * f);
+        job_.setProgress(std::max(job_.progress(), kRenderShare * f));
         return !job_.cancelled();
       };
       const RenderResult result = session_->render(scene, &progress);

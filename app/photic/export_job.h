@@ -40,8 +40,8 @@ class ExportJob {
   bool running() const { return job_.running(); }
   // Started and not yet collected.
   bool pending() const { return job_.pending(); }
-  // 0…1: the strokes stage's share of the render (when strokes are on), then
-  // the writing.
+  // 0…1: the strokes stage's and the example shading's share of the render
+  // (when they are on; never decreasing), then the writing.
   double progress() const { return job_.progress(); }
   Stage stage() const { return stage_.load(); }
   const std::string& path() const { return path_; }

@@ -24,6 +24,20 @@ ExampleJob::Key ExampleJob::keyOf(const Frame& frame, const Scene& scene, bool f
   return k;
 }
 
+std::shared_ptr<const ExamplePair> ExampleJob::pairFor(const SceneShadingExample& example) {
+  std::error_code ec;
+  const auto time = [&](const std::string& path) {
+    return path.empty() ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(path, ec);
+  };
+  const PairKey key{example.style, example.source, example.colour, time(example.style), time(example.source)};
+  const std::lock_guard<std::mutex> lock(pairMutex_);
+  if (pairKey_ != key) {
+    pair_ = std::make_shared<const ExamplePair>(readExamplePair(example));
+    pairKey_ = key;
+  }
+  return pair_;
+}
+
 void ExampleJob::start(std::shared_ptr<const Frame> frame, const Key& key, std::shared_ptr<const Geometry> geometry) {
   launch(key, [this, frame = std::move(frame), key, geometry = std::move(geometry)] {
     Outcome out;
@@ -39,12 +53,12 @@ void ExampleJob::start(std::shared_ptr<const Frame> frame, const Key& key, std::
       const double scale = double(key.width) / frame->projector.width();
       const std::vector<std::vector<Vec2>> lines = key.pieces.empty() ? std::vector<std::vector<Vec2>>{}
                                                                       : visibleFeatureLines(*frame, scale);
-      const ExamplePair pair = readExamplePair(key.shading.example);
+      const std::shared_ptr<const ExamplePair> pair = pairFor(key.shading.example);
       const std::function<bool(double)> progress = [this](double f) {
         job_.setProgress(f);
         return !job_.cancelled();
       };
-      RasterImage image = exampleShading(b, lines, pair, key.shading.example, &out.stats, &progress);
+      RasterImage image = exampleShading(b, lines, *pair, key.shading.example, &out.stats, &progress);
       if (!out.stats.cancelled) out.image = std::make_shared<const RasterImage>(std::move(image));
     });
     return out;

@@ -8,7 +8,9 @@
 // exampleShading as the export, so a full-size run is what the export of the
 // view's size draws.
 #pragma once
+#include <filesystem>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +48,21 @@ class ExampleJob : public KeyedJob<ExampleJobKey, ExampleJobOutcome> {
   // The key of a run for `frame` at the view size (full) or the preview size.
   static Key keyOf(const Frame& frame, const Scene& scene, bool full);
   void start(std::shared_ptr<const Frame> frame, const Key& key, std::shared_ptr<const Geometry> geometry);
+
+ private:
+  // The decoded example (and A smoothed from A′ when there is no source:
+  // a few hundred ms) kept across runs while its files and mode stay, so a
+  // preview pays only for the synthesis. Read and written by the worker.
+  struct PairKey {
+    std::string style, source;
+    bool colour = true;
+    std::filesystem::file_time_type styleTime{}, sourceTime{};
+    bool operator==(const PairKey&) const = default;
+  };
+  std::shared_ptr<const ExamplePair> pairFor(const SceneShadingExample& example);
+  std::mutex pairMutex_;
+  std::optional<PairKey> pairKey_;
+  std::shared_ptr<const ExamplePair> pair_;
 };
 
 }  // namespace photic::gui

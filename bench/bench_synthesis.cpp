@@ -36,10 +36,9 @@ std::string stylitDir() {
 }
 
 FloatImage squareOf(const RasterImage& image, int size) {
-  const int longer = image.width * size >= image.height * size ? image.width : image.height;
+  // The shorter side to `size`, then the centre cropped.
   const int shorter = std::min(image.width, image.height);
   const RasterImage big = resizePhotograph(image, int(std::lround(double(image.width) * size / shorter)));
-  (void)longer;
   FloatImage f = toFloatImage(big, ColourMode::Colour), out(size, size, 3);
   const int x0 = (f.width - size) / 2, y0 = (f.height - size) / 2;
   for (int y = 0; y < size; ++y)

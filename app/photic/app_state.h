@@ -113,6 +113,7 @@ struct ViewState {
   // view (the key of a full-size run; another view drops it).
   struct Example {
     std::shared_ptr<const RasterImage> image;
+    std::shared_ptr<const RasterImage> viewSized;  // image at the view's size, made once per image and size
     std::optional<ExampleJob::Key> key, failed, fullWanted;
     ExampleStats stats;
   } example;

@@ -16,26 +16,11 @@ ExampleJob::Key ExampleJob::keyOf(const Frame& frame, const Scene& scene, bool f
   const double scale = full ? 1.0 : std::min(1.0, double(kPreviewSide) / std::max(w, h));
   k.width = std::max(1, int(std::lround(w * scale)));
   k.height = std::max(1, int(std::lround(h * scale)));
-  const SceneShadingExample& e = scene.shading.example;
-  if (e.method == ExampleMethod::FeatureGuided && e.features != ExampleFeatures::Edges) {
+  if (exampleReadsLines(scene.shading.example)) {
     for (const FrameLines& fl : frame.lines) k.pieces.push_back(fl.split);
     k.strokes = frame.strokes;
   }
   return k;
-}
-
-std::shared_ptr<const ExamplePair> ExampleJob::pairFor(const SceneShadingExample& example) {
-  std::error_code ec;
-  const auto time = [&](const std::string& path) {
-    return path.empty() ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(path, ec);
-  };
-  const PairKey key{example.style, example.source, example.colour, time(example.style), time(example.source)};
-  const std::lock_guard<std::mutex> lock(pairMutex_);
-  if (pairKey_ != key) {
-    pair_ = std::make_shared<const ExamplePair>(readExamplePair(example));
-    pairKey_ = key;
-  }
-  return pair_;
 }
 
 void ExampleJob::start(std::shared_ptr<const Frame> frame, const Key& key, std::shared_ptr<const Geometry> geometry) {
@@ -53,7 +38,7 @@ void ExampleJob::start(std::shared_ptr<const Frame> frame, const Key& key, std::
       const double scale = double(key.width) / frame->projector.width();
       const std::vector<std::vector<Vec2>> lines = key.pieces.empty() ? std::vector<std::vector<Vec2>>{}
                                                                       : visibleFeatureLines(*frame, scale);
-      const std::shared_ptr<const ExamplePair> pair = pairFor(key.shading.example);
+      const std::shared_ptr<const ExamplePair> pair = pairs_.get(key.shading.example);
       const std::function<bool(double)> progress = [this](double f) {
         job_.setProgress(f);
         return !job_.cancelled();

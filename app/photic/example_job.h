@@ -8,9 +8,7 @@
 // exampleShading as the export, so a full-size run is what the export of the
 // view's size draws.
 #pragma once
-#include <filesystem>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,19 +48,8 @@ class ExampleJob : public KeyedJob<ExampleJobKey, ExampleJobOutcome> {
   void start(std::shared_ptr<const Frame> frame, const Key& key, std::shared_ptr<const Geometry> geometry);
 
  private:
-  // The decoded example (and A smoothed from A′ when there is no source:
-  // a few hundred ms) kept across runs while its files and mode stay, so a
-  // preview pays only for the synthesis. Read and written by the worker.
-  struct PairKey {
-    std::string style, source;
-    bool colour = true;
-    std::filesystem::file_time_type styleTime{}, sourceTime{};
-    bool operator==(const PairKey&) const = default;
-  };
-  std::shared_ptr<const ExamplePair> pairFor(const SceneShadingExample& example);
-  std::mutex pairMutex_;
-  std::optional<PairKey> pairKey_;
-  std::shared_ptr<const ExamplePair> pair_;
+  // The decoded example kept across runs (the worker alone reads it).
+  ExamplePairCache pairs_;
 };
 
 }  // namespace photic::gui

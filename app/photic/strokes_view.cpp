@@ -33,9 +33,14 @@ void setStyle(AppState& state, const SceneStyle& style, const std::string& name,
 
 namespace {
 
-// B′ bilinearly resized to the view (a preview is made smaller).
-std::shared_ptr<const RasterImage> toViewSize(const std::shared_ptr<const RasterImage>& image, int width, int height) {
+// B′ bilinearly resized to the view (a preview is made smaller), once per
+// image and size: the same pointer every frame, so the view composes only
+// when something changed.
+std::shared_ptr<const RasterImage> toViewSize(ViewState::Example& example, int width, int height) {
+  const std::shared_ptr<const RasterImage>& image = example.image;
   if (image->width == width && image->height == height) return image;
+  if (example.viewSized && example.viewSized->width == width && example.viewSized->height == height)
+    return example.viewSized;
   auto out = std::make_shared<RasterImage>();
   out->width = width, out->height = height;
   out->rgba.resize(std::size_t(width) * std::size_t(height) * 4);
@@ -53,6 +58,7 @@ std::shared_ptr<const RasterImage> toViewSize(const std::shared_ptr<const Raster
             std::uint8_t(std::lround(top * (1 - fv) + bottom * fv));
       }
     }
+  example.viewSized = out;
   return out;
 }
 
@@ -74,6 +80,7 @@ void collect(AppState& state) {
       view.example.failed = out->key;
     } else if (out->image) {
       view.example.image = std::move(out->image);
+      view.example.viewSized.reset();
       view.example.key = out->key;
       view.example.stats = out->stats;
     }
@@ -140,11 +147,12 @@ void updateStrokes(AppState& state) {
   } else if (complete) {
     const ExampleJob::Key preview = ExampleJob::keyOf(shown, scene, false), full = ExampleJob::keyOf(shown, scene, true);
     const ExampleJob::Key& wanted = view.example.fullWanted == full ? full : preview;
+    const int w = frame->projector.width(), h = frame->projector.height();
     if (view.example.key == wanted || (view.example.key == full && wanted == preview)) {
-      shown.shading = toViewSize(view.example.image, frame->projector.width(), frame->projector.height());
+      shown.shading = toViewSize(view.example, w, h);
     } else {
       complete = false;
-      if (view.example.key == preview) shown.shading = toViewSize(view.example.image, frame->projector.width(), frame->projector.height());
+      if (view.example.key == preview) shown.shading = toViewSize(view.example, w, h);
       if (view.example.failed != wanted && !(exampleJob.running() && exampleJob.startedKey() == wanted))
         exampleJob.start(std::make_shared<const Frame>(shown), wanted, state.document.session->sharedGeometry());
     }

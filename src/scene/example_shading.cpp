@@ -98,6 +98,26 @@ ExamplePair readExamplePair(const SceneShadingExample& example) {
   return pair;
 }
 
+bool exampleReadsLines(const SceneShadingExample& example) {
+  return example.method == ExampleMethod::FeatureGuided && example.features != ExampleFeatures::Edges;
+}
+
+std::filesystem::file_time_type exampleFileTime(const std::string& path) {
+  std::error_code ec;
+  const auto t = path.empty() ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(path, ec);
+  return ec ? std::filesystem::file_time_type{} : t;
+}
+
+std::shared_ptr<const ExamplePair> ExamplePairCache::get(const SceneShadingExample& example) {
+  const Key key{example.style, example.source, example.colour, exampleFileTime(example.style),
+                exampleFileTime(example.source)};
+  if (key_ != key) {
+    pair_ = std::make_shared<const ExamplePair>(readExamplePair(example));
+    key_ = key;
+  }
+  return pair_;
+}
+
 std::vector<std::vector<Vec2>> visibleFeatureLines(const Frame& frame, double scale) {
   std::vector<std::vector<Vec2>> out;
   for (const FrameLines& fl : frame.lines) {

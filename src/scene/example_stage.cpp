@@ -4,15 +4,6 @@
 
 namespace photic::detail {
 
-namespace {
-
-std::filesystem::file_time_type fileTime(const std::string& path) {
-  std::error_code ec;
-  return path.empty() ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(path, ec);
-}
-
-}  // namespace
-
 void ExampleStage::run(Frame& frame, const Scene& scene, RenderResult& result,
                        const std::function<void(const std::string&)>& cached,
                        const std::function<bool(double)>* progress) {
@@ -21,9 +12,9 @@ void ExampleStage::run(Frame& frame, const Scene& scene, RenderResult& result,
   ExampleKey key;
   key.shading = frame.shading;
   key.example = example;
-  key.styleTime = fileTime(example.style);
-  key.sourceTime = fileTime(example.source);
-  const bool readsLines = example.method == ExampleMethod::FeatureGuided && example.features != ExampleFeatures::Edges;
+  key.styleTime = exampleFileTime(example.style);
+  key.sourceTime = exampleFileTime(example.source);
+  const bool readsLines = exampleReadsLines(example);
   if (readsLines) {
     for (const FrameLines& fl : frame.lines) key.pieces.push_back(fl.split);
     key.strokes = frame.strokes;
@@ -32,20 +23,10 @@ void ExampleStage::run(Frame& frame, const Scene& scene, RenderResult& result,
     cached("example");
   } else {
     const auto start = std::chrono::steady_clock::now();
-    // The files: decoded again only when their paths, times or mode change.
-    ExampleKey files;
-    files.example.style = example.style;
-    files.example.source = example.source;
-    files.example.colour = example.colour;
-    files.styleTime = key.styleTime;
-    files.sourceTime = key.sourceTime;
-    if (pairKey_ != files) {
-      pair_ = readExamplePair(example);
-      pairKey_ = files;
-    }
+    const std::shared_ptr<const ExamplePair> pair = pairs_.get(example);
     const std::vector<std::vector<Vec2>> lines = readsLines ? visibleFeatureLines(frame) : std::vector<std::vector<Vec2>>{};
     ExampleStats stats;
-    RasterImage out = exampleShading(*frame.shading, lines, pair_, example, &stats, progress);
+    RasterImage out = exampleShading(*frame.shading, lines, *pair, example, &stats, progress);
     result.addTiming("example", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     stats_ = stats;
     if (stats.cancelled) {

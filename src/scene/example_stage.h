@@ -37,9 +37,7 @@ class ExampleStage {
   std::optional<ExampleKey> key_;
   std::shared_ptr<const RasterImage> image_;
   ExampleStats stats_;
-  // The decoded example files, kept while their paths, times and mode stay.
-  std::optional<ExampleKey> pairKey_;
-  ExamplePair pair_;
+  ExamplePairCache pairs_;
 };
 
 }  // namespace photic::detail

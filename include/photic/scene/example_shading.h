@@ -6,8 +6,10 @@
 // ("example"); the GUI's preview worker calls the same functions at a
 // reduced size.
 #pragma once
+#include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,31 @@ struct ExamplePair {
   FloatImage a, aPrime;
 };
 ExamplePair readExamplePair(const SceneShadingExample& example);
+
+// readExamplePair kept while the example's files (paths, modification
+// times) and colour mode stay: decoding, and smoothing A from a sourceless
+// A′, take hundreds of milliseconds a preview or a re-render need not pay
+// again. Safe to call from one thread at a time per cache.
+class ExamplePairCache {
+ public:
+  std::shared_ptr<const ExamplePair> get(const SceneShadingExample& example);
+
+ private:
+  struct Key {
+    std::string style, source;
+    bool colour = true;
+    std::filesystem::file_time_type styleTime{}, sourceTime{};
+    bool operator==(const Key&) const = default;
+  };
+  std::optional<Key> key_;
+  std::shared_ptr<const ExamplePair> pair_;
+};
+// A file's modification time, or the epoch for "" or a file that is not there.
+std::filesystem::file_time_type exampleFileTime(const std::string& path);
+
+// Whether the example's features read the frame's lines (and so B′ must be
+// made again when they change): the feature-guided method without "edges" only.
+bool exampleReadsLines(const SceneShadingExample& example);
 
 // The frame's visible lines of every drawn type, in pixels of the frame's
 // projector scaled by `scale` (1: the output size).

@@ -262,9 +262,11 @@ TriMesh isosurface(const Volume& volume, double isovalue, const IsosurfaceOption
   if (options.smoothingIterations < 0)
     throw ParameterError("isosurface smoothing iterations must be at least 0, not " +
                          std::to_string(options.smoothingIterations));
+  if (volume.values.size() != volume.voxelCount())
+    throw ParameterError("isosurface: the volume holds " + std::to_string(volume.values.size()) +
+                         " values, not the " + std::to_string(volume.voxelCount()) + " of its dimensions");
   TriMesh mesh;
-  if (volume.dims[0] < 2 || volume.dims[1] < 2 || volume.dims[2] < 2 || volume.values.size() != volume.voxelCount())
-    return mesh;
+  if (volume.dims[0] < 2 || volume.dims[1] < 2 || volume.dims[2] < 2) return mesh;
   Grid g{volume, isovalue, {}, {}, 0, {}, {}};
   for (int a = 0; a < 3; ++a) {
     g.index[a] = coarseIndices(volume.dims[a], options.step);

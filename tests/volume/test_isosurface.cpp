@@ -194,6 +194,12 @@ TEST(Isosurface, AmbiguousFacesStayWatertight) {
     if (c == 1 && !onBorder(m.positions[e.first], m.positions[e.second])) ++open;
   EXPECT_EQ(open, 0);
   EXPECT_GT(f.boundaryEdges, 0);
+  // Some polygons ran through both segments of an ambiguous face and were
+  // fanned round a centre: vertices on no grid line.
+  int centres = 0;
+  for (const Vec3& p : m.positions)
+    if (p.x != std::round(p.x) && p.y != std::round(p.y) && p.z != std::round(p.z)) ++centres;
+  EXPECT_GT(centres, 0);
 }
 
 TEST(Isosurface, LevelThroughSamplesGivesNoZeroAreaFace) {
@@ -248,6 +254,7 @@ TEST(Isosurface, IsovalueOutsideTheDataGivesAnEmptyMesh) {
     EXPECT_TRUE(m.faces.empty());
   }
   EXPECT_TRUE(isosurface(valuesVolume({1, 5, 5}, std::vector<float>(25, 1.0f)), 0.5).faces.empty());
+  EXPECT_THROW(isosurface(valuesVolume({2, 2, 2}, std::vector<float>(7, 1.0f)), 0.5), ParameterError);
 }
 
 TEST(Isosurface, NonFiniteSamplesAreSkipped) {

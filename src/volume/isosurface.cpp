@@ -12,6 +12,7 @@
 //   3. per slab of cubes, the cubes whose eight bits differ, found a word at
 //      a time, polygonised and triangulated.
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>

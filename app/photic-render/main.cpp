@@ -221,6 +221,7 @@ void applyFlags(const Flags& f, CLI::App& app, Scene& scene) {
   applyStrokeFlags(f.strokes, given, scene.strokes);
   applyStyleFlags(f.style, given, scene.style);
   applyExampleFlags(f.example, given, given("--shading"), scene.shading);
+  applyVolumeFlags(f.volume, f.input, given, scene);
 }
 
 // Fails before any rendering when an output cannot be written at all.
@@ -264,7 +265,8 @@ int run(int argc, char** argv) {
   CLI::App app{"Draws Photic Extremum Lines and contours of a 3D mesh as SVG, PNG and PDF."};
   app.footer(lineTypeHelp() + kFooter);
   Flags f;
-  app.add_option("INPUT", f.input, "mesh (.obj .off .ply .stl .om) or scene (.json)");
+  app.add_option("INPUT", f.input,
+                 "mesh (.obj .off .ply .stl .om), volume (.nii .nii.gz .mhd .mha .vti .vtk .inr .raw) or scene (.json)");
   app.add_option("-o,--output", f.outputs, "output file, .svg, .png or .pdf (repeatable)")->required();
   app.add_option("--dpi", f.dpi, "pixels per inch of .pdf outputs: the page is the image size at this resolution "
                                  "(default 96)");
@@ -329,6 +331,7 @@ int run(int argc, char** argv) {
                  "also write the feature pixels, v and kappa of the feature-guided method as PREFIX-features.png, "
                  "PREFIX-v.png, PREFIX-kappa.png")
       ->group("Shading from an example");
+  addVolumeFlags(app, f.volume);
   app.add_option("--save-scene", f.saveScene, "write the scene as rendered (JSON) to FILE");
   app.add_option("--from-image", f.fromImage,
                  "draw a photograph (PNG, JPEG, TIFF ...) instead of a mesh: its edges as DBSC strokes, in pencil "
@@ -392,6 +395,7 @@ int run(int argc, char** argv) {
     const bool sceneFile = lower(fs::path(f.input).extension().string()) == ".json";
     scratch.style.enabled = fromImage || sceneFile;
     if (sceneFile) scratch.shading.example.style = f.input;  // the file may name an example
+    if (sceneFile) scratch.volume.path = f.input;              // ... or hold a volume
     // A scene file may hold the look_at camera that --target alone adjusts;
     // that combination is checked again once the file is read.
     if (app.count("--target") || app.count("--up")) scratch.camera.view = LookAtView{};
@@ -412,10 +416,11 @@ int run(int argc, char** argv) {
   Scene scene;
   if (lower(fs::path(f.input).extension().string()) == ".json") {
     scene = loadScene(f.input);
-  } else {
+  } else if (!isVolumeInput(f.input)) {
     scene.mesh.path = f.input;
   }
   applyFlags(f, app, scene);
+  resolveAutoIsovalues(scene);
   checkPdfPage(scene);
   const bool autoTarget = app.count("--eye") > 0 && app.count("--target") == 0;
   if (!autoTarget) {
@@ -427,7 +432,13 @@ int run(int argc, char** argv) {
   }
 
   RenderSession session;
-  session.prepare(scene);
+  try {
+    session.prepare(scene);
+  } catch (const ParameterError& e) {
+    // An --iso value that misses the volume's data is a bad flag.
+    if (app.count("--iso")) throw UsageError(std::string("--iso: ") + e.what());
+    throw;
+  }
   for (const auto& w : session.mesh().report.warnings(session.mesh().path)) warn(w);
   if (autoTarget) {
     auto& l = std::get<LookAtView>(scene.camera.view);
@@ -468,6 +479,7 @@ int run(int argc, char** argv) {
   }
 
   if (f.compare) {
+    if (scene.volume.enabled()) throw UsageError("--compare: not available for a volume");
     ComparisonSheetOptions options;
     options.panelWidth = app.count("--size") ? scene.output.width : 512;
     options.panelHeight = app.count("--size") ? scene.output.height : 512;

@@ -11,6 +11,7 @@
 #include "stroke_flags.h"
 #include "example_flags.h"
 #include "style_flags.h"
+#include "volume_flags.h"
 
 namespace photic::cli {
 
@@ -25,6 +26,7 @@ struct Flags {
   StrokeFlags strokes;
   StyleFlags style;
   ExampleFlags example;
+  VolumeFlags volume;
   std::string fromImage, edgeBlur, edgeThresholds, minChain, exampleMaps;
 };
 

@@ -12,6 +12,7 @@
 #include "photic/core/error.h"
 #include "photic/output/writers.h"
 #include "photic/scene/empty_drawing.h"
+#include "photic/volume/isovalue.h"
 #include "photic/scene/scene_io.h"
 
 namespace photic::gui {
@@ -31,7 +32,14 @@ std::string lowerExtension(const std::string& path) {
 // Whether going from `a` to `b` rebuilds the session's mesh or geometry, which
 // a running optimisation reads: it is stopped first.
 // (The scene structs' operator==, so no option is missed.)
-bool changesMesh(const Scene& a, const Scene& b) { return !(a.mesh == b.mesh); }
+bool changesMesh(const Scene& a, const Scene& b) {
+  // A volume's surfaces are meshes too: all but their line types and names.
+  auto meshPart = [](SceneVolume v) {
+    for (SceneSurface& s : v.surfaces) s.lines = {}, s.name.clear();
+    return v;
+  };
+  return !(a.mesh == b.mesh) || !(meshPart(a.volume) == meshPart(b.volume));
+}
 
 bool changesGeometry(const Scene& a, const Scene& b) { return changesMesh(a, b) || !(a.geometry == b.geometry); }
 
@@ -110,15 +118,43 @@ Scene viewportScene(const Scene& scene, Viewport viewport) {
   return s;
 }
 
+int editedSurface(const Scene& scene, const Tools& tools) {
+  if (!scene.volume.enabled() || scene.volume.surfaces.empty()) return -1;
+  const int n = int(scene.volume.surfaces.size());
+  return tools.surface >= 0 && tools.surface < n ? tools.surface : n - 1;
+}
+
+LineTypeSettings& editedLineType(Scene& scene, const Tools& tools, LineType type) {
+  const int surface = editedSurface(scene, tools);
+  return surface < 0 ? scene.lineType(type) : scene.volume.surfaces[std::size_t(surface)].lineType(type);
+}
+
+const LineTypeSettings& editedLineType(const Scene& scene, const Tools& tools, LineType type) {
+  return editedLineType(const_cast<Scene&>(scene), tools, type);
+}
+
 void openDocument(AppState& state, const std::string& path) {
   const std::string ext = lowerExtension(path);
   const bool isScene = ext == ".json";
+  const bool isVolume = volumeFormatOf(path).has_value();
   static const char* meshes[] = {".obj", ".off", ".ply", ".stl", ".om"};
-  if (!isScene && std::find(std::begin(meshes), std::end(meshes), ext) == std::end(meshes))
-    throw InputError(path + ": unknown file type '" + ext + "' (expected .obj .off .ply .stl .om or a .json scene)");
+  if (!isScene && !isVolume && std::find(std::begin(meshes), std::end(meshes), ext) == std::end(meshes))
+    throw InputError(path + ": unknown file type '" + ext +
+                     "' (expected .obj .off .ply .stl .om, a volume .nii .nii.gz .mhd .mha .vti .vtk .inr or a .json "
+                     "scene)");
   Scene scene;
-  if (isScene) scene = loadScene(path);
-  else scene.mesh.path = path;
+  if (isScene) {
+    scene = loadScene(path);
+  } else if (isVolume) {
+    if (*volumeFormatOf(path) == VolumeFormat::Raw)
+      throw InputError(path + ": a .raw volume has no header: open it from a scene file that gives volume.raw");
+    // One surface to start with, at Otsu's threshold: usually the outer skin.
+    scene.volume.path = path;
+    SceneSurface& surface = scene.volume.surfaces.emplace_back();
+    surface.isovalue = otsuIsovalue(readVolume(path));
+  } else {
+    scene.mesh.path = path;
+  }
 
   // A fresh session: if anything below fails, the open document (and a light
   // optimisation reading its geometry) keeps its own.

@@ -147,6 +147,9 @@ struct Tools {
   StyleJob style;       // the view's style stage, on its worker thread
   ExampleJob example;   // the view's shading from an example, on its worker thread
   ExportJob exporter;   // full-size exports from the dialog, on their worker thread
+  // A volume scene's surface whose line types the Lines panel edits (index
+  // into volume.surfaces; out of range: the last, the focus).
+  int surface = -1;
 };
 
 // What the commands report: banners for the window, and the counts the
@@ -177,6 +180,11 @@ double lightDiscRadius(const Document& document, const Tools& tools);  // the ef
 // The scene the viewport renders: `scene` at the viewport's size, without the
 // software shading underlay (the viewport shades with OpenGL).
 Scene viewportScene(const Scene& scene, Viewport viewport);
+// The line settings the Lines panel shows and edits: the scene's, or in a
+// volume scene those of the surface Tools::surface picks.
+int editedSurface(const Scene& scene, const Tools& tools);  // -1 for a mesh scene
+LineTypeSettings& editedLineType(Scene& scene, const Tools& tools, LineType type);
+const LineTypeSettings& editedLineType(const Scene& scene, const Tools& tools, LineType type);
 
 // ---- documents -------------------------------------------------------------
 // Opens a mesh (.obj .off .ply .stl .om: a new default scene) or a scene
@@ -219,6 +227,13 @@ void setWeldVertices(AppState& state, bool on);
 // Contours also along the creases seen edge-on (LineTypeSettings::onCreases).
 void setContoursOnCreases(AppState& state, bool on);
 void setExportSize(AppState& state, int width, int height);
+// A volume scene's edits (edits_volume.cpp); surfaces numbered from 0.
+void setIsovalue(AppState& state, int surface, double value, const std::string& mergeKey = {});
+void setSurfaceSmoothing(AppState& state, int surface, int passes, const std::string& mergeKey = {});
+void addSurface(AppState& state, double isovalue);
+void removeSurface(AppState& state, int surface);
+void setVoxelStep(AppState& state, int step, const std::string& mergeKey = {});
+void editSurface(AppState& state, int surface);  // the surface the Lines section edits
 void deleteLight(AppState& state, int index);
 
 // ---- view (outside undo) ---------------------------------------------------

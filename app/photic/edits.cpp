@@ -26,7 +26,7 @@ std::string lightLabel(const SceneLight& light, std::size_t index) {
 
 void setLineEnabled(AppState& state, LineType type, bool on) {
   Scene next = editable(state);
-  next.lineType(type).enabled = on;
+  editedLineType(next, state.tools, type).enabled = on;
   commit(state, std::string(on ? "Show " : "Hide ") + toString(type), next);
 }
 
@@ -38,7 +38,7 @@ void setThreshold(AppState& state, LineType type, const std::string& text, const
     throw ParameterError(toString(type) + " threshold: expected a strength >= 0 or pPERCENTILE with 0..100 (got '" +
                          text + "')");
   Scene next = editable(state);
-  next.lineType(type).threshold = t;
+  editedLineType(next, state.tools, type).threshold = t;
   commit(state, "Set " + toString(type) + " threshold", next, mergeKey);
 }
 
@@ -46,7 +46,7 @@ void setTrim(AppState& state, LineType type, double trim, const std::string& mer
   if (!hasTrim(type)) throw ParameterError(toString(type) + " has no trim");
   if (!std::isfinite(trim) || trim < 0) throw ParameterError(toString(type) + " trim must be a number >= 0");
   Scene next = editable(state);
-  next.lineType(type).trim = trim;
+  editedLineType(next, state.tools, type).trim = trim;
   commit(state, "Set " + toString(type) + " trim", next, mergeKey);
 }
 
@@ -79,7 +79,7 @@ void setWeldVertices(AppState& state, bool on) {
 
 void setContoursOnCreases(AppState& state, bool on) {
   Scene next = editable(state);
-  next.lineType(LineType::Contour).onCreases = on;
+  editedLineType(next, state.tools, LineType::Contour).onCreases = on;
   commit(state, on ? "Contours on creases" : "No contours on creases", next);
 }
 

@@ -31,7 +31,7 @@ const char* title(FileDialog::Mode mode) {
 
 std::vector<std::string> FileDialog::extensions(Mode mode) {
   switch (mode) {
-    case Mode::Open: return {".obj", ".off", ".ply", ".stl", ".om", ".json"};
+    case Mode::Open: return {".obj", ".off", ".ply", ".stl", ".om", ".json", ".nii", ".gz", ".mhd", ".mha", ".vti", ".vtk", ".inr"};
     case Mode::SaveScene: return {".json"};
     case Mode::Export: return {".png", ".svg", ".pdf"};
     case Mode::OpenImage: return {".png", ".jpg", ".jpeg"};

@@ -46,7 +46,8 @@ struct Usage : std::runtime_error {
 
 const char* kUsage =
     "usage: photic [MESH|SCENE] [--script FILE] [--screenshot OUT.png] [--size WxH] [--stats FILE]\n"
-    "  MESH|SCENE       a mesh (.obj .off .ply .stl .om) or a scene (.json); default assets/meshes/spot.obj\n"
+    "  MESH|SCENE       a mesh (.obj .off .ply .stl .om), a volume (.nii .nii.gz .mhd .mha .vti .vtk .inr)\n"
+    "                   or a scene (.json); default assets/meshes/spot.obj\n"
     "  --script FILE    replay the commands in FILE (docs/gui.md), then exit\n"
     "  --screenshot P   after the script (or the first frames), write the window to P (PNG) and exit\n"
     "  --size WxH       window size (default 1280x800)\n"

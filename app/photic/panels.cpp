@@ -61,16 +61,22 @@ std::vector<double> parseLevels(const std::string& text) {
   return out;
 }
 
-const LineTypeStats* statsOf(const ViewState& view, LineType type) {
-  if (!view.render.result) return nullptr;
-  for (const auto& s : view.render.result->lines)
+// The type's counts in the last view render: of the edited surface in a volume scene.
+const LineTypeStats* statsOf(const AppState& state, LineType type) {
+  const auto& result = state.view.render.result;
+  if (!result) return nullptr;
+  const int surface = editedSurface(state.document.scene(), state.tools);
+  const auto& lines = surface >= 0 && std::size_t(surface) < result->surfaces.size()
+                          ? result->surfaces[std::size_t(surface)].lines
+                          : result->lines;
+  for (const auto& s : lines)
     if (s.type == type) return &s;
   return nullptr;
 }
 
 // The colour of a type's visible (or hidden) lines as a swatch that opens the picker.
 void colourSwatch(Ui& ui, AppState& state, LineType type, bool hidden, const char* label = "##colour") {
-  const LineTypeSettings& settings = state.document.scene().lineType(type);
+  const LineTypeSettings& settings = editedLineType(state.document.scene(), state.tools, type);
   const LineStyle& style = hidden ? settings.hidden : settings.visible;
   const std::string what = toString(type) + (hidden ? " hidden" : "");
   float color[3];
@@ -81,13 +87,13 @@ void colourSwatch(Ui& ui, AppState& state, LineType type, bool hidden, const cha
   if (recolored)
     guard(state.feedback, [&] {
       Scene next = state.document.scene();
-      (hidden ? next.lineType(type).hidden : next.lineType(type).visible).color = hexFromColor(color);
+      (hidden ? editedLineType(next, state.tools, type).hidden : editedLineType(next, state.tools, type).visible).color = hexFromColor(color);
       commit(state, "Colour of " + what, next, colorKey);
     });
 }
 
 void lineStyleWidgets(Ui& ui, AppState& state, LineType type, bool hidden) {
-  const LineTypeSettings& settings = state.document.scene().lineType(type);
+  const LineTypeSettings& settings = editedLineType(state.document.scene(), state.tools, type);
   const LineStyle& style = hidden ? settings.hidden : settings.visible;
   const std::string what = toString(type) + (hidden ? " hidden" : "");
   colourSwatch(ui, state, type, hidden, hidden ? "hidden colour" : "colour");
@@ -98,7 +104,7 @@ void lineStyleWidgets(Ui& ui, AppState& state, LineType type, bool hidden) {
   if (changed)
     guard(state.feedback, [&] {
       Scene next = state.document.scene();
-      (hidden ? next.lineType(type).hidden : next.lineType(type).visible).width = width;
+      (hidden ? editedLineType(next, state.tools, type).hidden : editedLineType(next, state.tools, type).visible).width = width;
       commit(state, "Width of " + what, next, key);
     });
 }
@@ -107,7 +113,7 @@ void lineStyleWidgets(Ui& ui, AppState& state, LineType type, bool hidden) {
 // toggle, the visible pieces and a button for the type's other settings.
 void lineTypeRow(Ui& ui, AppState& state, LineType type) {
   const int index = int(type);
-  const LineTypeSettings& settings = state.document.scene().lineType(type);
+  const LineTypeSettings& settings = editedLineType(state.document.scene(), state.tools, type);
   ImGui::PushID(index);
   ImGui::TableNextRow();
   ImGui::TableNextColumn();
@@ -118,7 +124,7 @@ void lineTypeRow(Ui& ui, AppState& state, LineType type) {
   const std::string checkbox = std::string(lineTypeInfo(type).label) + "##" + toString(type);
   if (ImGui::Checkbox(checkbox.c_str(), &on)) guard(state.feedback, [&] { setLineEnabled(state, type, on); });
   ImGui::TableNextColumn();
-  if (const LineTypeStats* s = statsOf(state.view, type)) {
+  if (const LineTypeStats* s = statsOf(state, type)) {
     ImGui::TextDisabled("%zu", s->visiblePieces);
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("%zu polylines of %zu candidates; %zu visible and %zu hidden pieces; threshold %.4g",
@@ -150,7 +156,7 @@ void lineTypeRow(Ui& ui, AppState& state, LineType type) {
     if (ImGui::Checkbox("fade by strength", &fade))
       guard(state.feedback, [&] {
         Scene next = state.document.scene();
-        next.lineType(type).fadeByStrength = fade;
+        editedLineType(next, state.tools, type).fadeByStrength = fade;
         commit(state, std::string(fade ? "Fade " : "Unfade ") + toString(type), next);
       });
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("weak lines (just over the threshold) faint, strong ones solid");
@@ -186,7 +192,7 @@ void lineTypeRow(Ui& ui, AppState& state, LineType type) {
         if (levels != levelsText(settings.levels))
           guard(state.feedback, [&] {
             Scene next = state.document.scene();
-            next.lineType(type).levels = parseLevels(levels);
+            editedLineType(next, state.tools, type).levels = parseLevels(levels);
             commit(state, "Isophote levels", next);
           });
       }
@@ -219,6 +225,7 @@ void drawSidePanel(Ui& ui, AppState& state, double x, double y, double width, do
   using Section = void (*)(Ui&, AppState&);
   const auto tools = [](Ui&, AppState& s) { drawToolsSection(s.document, s.view, s.tools, s.feedback); };
   const std::pair<const char*, Section> sections[] = {{"Tools", tools},
+                                                      {"Volume", drawVolumeSection},
                                                       {"Lines", drawLinesSection},
                                                       {"Strokes", drawStrokesSection},
                                                       {"Style", drawStyleSection},
@@ -226,6 +233,7 @@ void drawSidePanel(Ui& ui, AppState& state, double x, double y, double width, do
                                                       {"Shading, geometry, export", drawSceneSection}};
   if (ui.scrollTo == "top") ImGui::SetScrollY(0);
   for (const auto& [name, draw] : sections) {
+    if (draw == drawVolumeSection && !state.document.scene().volume.enabled()) continue;
     const float top = ImGui::GetCursorPosY();
     if (ui.scrollTo == name) ImGui::SetScrollHereY(0);
     const bool open = ImGui::CollapsingHeader(name, ImGuiTreeNodeFlags_DefaultOpen);

@@ -197,8 +197,8 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
     actions_.push_back([&ui, &s, button, to] { pointerRelease(ui, s, button, to); });
   };
 
-  if (runShadingCommand(s, w)) {
-    // style, example and their expectations (script_shading.cpp)
+  if (runShadingCommand(s, w) || runVolumeCommand(s, w)) {
+    // style, example, volume and their expectations (script_shading.cpp, script_volume.cpp)
   } else if (c == "expect-error") {
     // The inner command must fail (an exception or an error banner); the
     // script goes on, and the scene must be as it was (checked by later lines).

@@ -54,6 +54,8 @@ class ScriptRunner {
   // style, example and their expectations (script_shading.cpp); false when
   // w[0] is none of them.
   bool runShadingCommand(AppState& s, const std::vector<std::string>& w);
+  // The Volume section's edits and expect-surfaces (script_volume.cpp).
+  bool runVolumeCommand(AppState& s, const std::vector<std::string>& w);
 
   std::string path_;
   std::vector<Line> lines_;

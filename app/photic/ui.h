@@ -134,6 +134,7 @@ void drawLinesSection(Ui& ui, AppState& state);
 void drawStrokesSection(Ui& ui, AppState& state);
 void drawStyleSection(Ui& ui, AppState& state);
 void drawSceneSection(Ui& ui, AppState& state);
+void drawVolumeSection(Ui& ui, AppState& state);  // volume scenes only
 // The export size and PNG background (scene.output: saved, undoable), shown
 // in the scene section and in the export dialog.
 void exportSettingsWidgets(AppState& state, float width);

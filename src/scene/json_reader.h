@@ -127,7 +127,16 @@ namespace photic {
 struct SceneStrokes;
 struct SceneStyle;
 struct SceneShadingExample;
+struct SceneVolume;
+struct LineTypeSettings;
 namespace detail {
+// A "lines" object (the scene's, a volume surface's): every line type's settings.
+void readLines(Reader& parent, std::array<LineTypeSettings, kLineTypeCount>& lines);
+ojson linesJson(const std::array<LineTypeSettings, kLineTypeCount>& lines);
+// The scene file's "volume" section (scene_volume_json.cpp, docs/volumes.md);
+// volumeJson leaves "path" as given (the caller makes it relative).
+void readVolume(Reader& root, SceneVolume& volume);
+ojson volumeJson(const SceneVolume& volume);
 // The scene file's "strokes" section (scene_strokes_json.cpp, docs/scene-format.md).
 void readStrokes(Reader& root, SceneStrokes& strokes);
 ojson strokesJson(const SceneStrokes& strokes);

@@ -15,6 +15,7 @@
 #include "photic/render/shading.h"
 #include "example_stage.h"
 #include "style_stage.h"
+#include "volume_stage.h"
 
 namespace photic {
 
@@ -112,7 +113,8 @@ std::string describe(Vec3 v) { return describe(v.x) + "," + describe(v.y) + "," 
 
 struct RenderSession::State {
   std::optional<MeshKey> key;
-  std::unique_ptr<LoadedMesh> mesh;
+  std::shared_ptr<const LoadedMesh> mesh;
+  std::shared_ptr<const LoadedMesh> given;  // useMesh()'s, drawn instead of the file
   std::optional<SceneGeometry> geometryKey;
   // Shared so that a worker (the GUI's optimiser) can keep the geometry it
   // reads alive across a reload.
@@ -132,6 +134,7 @@ struct RenderSession::State {
   StrokeStats strokeStats;
   detail::StyleStage style;
   detail::ExampleStage example;
+  detail::VolumeStage volume;
   // Time spent by prepare() since the last render, reported by that render.
   double loadMs = 0, geometryMs = 0;
 };
@@ -140,31 +143,57 @@ RenderSession::RenderSession() : state_(std::make_unique<State>()) {}
 RenderSession::~RenderSession() = default;
 
 const LoadedMesh& RenderSession::mesh() const {
+  if (RenderSession* focus = state_->volume.focus()) return focus->mesh();
   if (!state_->mesh) throw std::logic_error("RenderSession::mesh() before prepare()");
   return *state_->mesh;
 }
 
 const Geometry& RenderSession::geometry() const {
+  if (RenderSession* focus = state_->volume.focus()) return focus->geometry();
   if (!state_->geometry) throw std::logic_error("RenderSession::geometry() before prepare()");
   return *state_->geometry;
 }
 
 std::shared_ptr<const Geometry> RenderSession::sharedGeometry() const {
+  if (RenderSession* focus = state_->volume.focus()) return focus->sharedGeometry();
   if (!state_->geometry) throw std::logic_error("RenderSession::sharedGeometry() before prepare()");
   return state_->geometry;
 }
 
 const OcclusionTester& RenderSession::occlusion() {
+  if (RenderSession* focus = state_->volume.focus()) return focus->occlusion();
   State& s = *state_;
   if (!s.mesh) throw std::logic_error("RenderSession::occlusion() before prepare()");
   if (!s.tester) s.tester = std::make_unique<OcclusionTester>(s.mesh->mesh);
   return *s.tester;
 }
 
+std::shared_ptr<const Volume> RenderSession::volume() const { return state_->volume.volume(); }
+
+void RenderSession::useMesh(std::shared_ptr<const LoadedMesh> mesh) { state_->given = std::move(mesh); }
+
 void RenderSession::prepare(const Scene& scene) {
   State& s = *state_;
-  const MeshKey key = meshKey(scene.mesh);
-  if (!s.key || !(*s.key == key)) {
+  if (scene.volume.enabled()) {
+    s.volume.prepare(scene);
+    return;
+  }
+  s.volume.clear();
+  auto forgetDerived = [&] {
+    s.tester.reset();
+    s.geometry.reset();
+    s.geometryKey.reset();
+    s.lightsKey.reset();
+    s.rig.reset();
+    s.workspace = LineWorkspace{};
+  };
+  if (s.given) {
+    if (s.mesh != s.given) {
+      forgetDerived();
+      s.mesh = s.given;
+      s.key.reset();
+    }
+  } else if (const MeshKey key = meshKey(scene.mesh); !s.key || !(*s.key == key)) {
     MeshLoadOptions options;
     options.clean.rejectNonManifold = scene.mesh.rejectNonManifold;
     options.clean.weldCoincidentVertices = scene.mesh.weldVertices;
@@ -178,12 +207,7 @@ void RenderSession::prepare(const Scene& scene) {
       throw InputError(scene.mesh.sceneFile + ": its mesh cannot be read: " + e.what());
     }
     // Everything derived from the old mesh goes with it.
-    s.tester.reset();
-    s.geometry.reset();
-    s.geometryKey.reset();
-    s.lightsKey.reset();
-    s.rig.reset();
-    s.workspace = LineWorkspace{};
+    forgetDerived();
     s.mesh = std::move(loaded);
     s.key = key;
   }
@@ -275,6 +299,7 @@ RenderResult RenderSession::render(const Scene& scene, const std::function<bool(
   validateScene(scene);
   prepare(scene);
   State& s = *state_;
+  if (scene.volume.enabled()) return s.volume.render(scene, progress);
   const Geometry& geometry = *s.geometry;
   const MeshTransform& transform = s.mesh->transform;
 

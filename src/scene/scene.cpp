@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <sstream>
 
 #include "photic/core/error.h"
 
@@ -171,19 +172,30 @@ ExampleFeatures exampleFeaturesFromString(const std::string& s) {
   return fromName<ExampleFeatures>(s, kExampleFeatures, "example features", "lines+edges, lines or edges");
 }
 
-Scene::Scene() {
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    lines[i].visible = lineStyle("#000000", 1.2, false);
-    lines[i].hidden = hiddenStyle();
+LineSettings defaultLineSettings() {
+  LineSettings lines;
+  for (LineTypeSettings& l : lines) {
+    l.visible = lineStyle("#000000", 1.2, false);
+    l.hidden = hiddenStyle();
   }
   // Each type's defaults are its row of the line-type table (lines/extract.h).
   for (const LineTypeInfo& info : lineTypeTable()) {
-    LineTypeSettings& l = lineType(info.type);
+    LineTypeSettings& l = lines[std::size_t(info.type)];
     l.visible = lineStyle(info.color, info.width, false);
     l.enabled = info.enabledByDefault;
     l.threshold = info.threshold;
     l.trim = info.trim;
   }
+  return lines;
+}
+
+Scene::Scene() : lines(defaultLineSettings()) {}
+
+std::string SceneSurface::label() const {
+  if (!name.empty()) return name;
+  std::ostringstream out;
+  out << "iso " << isovalue;
+  return out.str();
 }
 
 LineTypeSettings& Scene::lineType(LineType type) { return lines[std::size_t(type)]; }
@@ -192,8 +204,46 @@ const LineTypeSettings& Scene::lineType(LineType type) const {
   return const_cast<Scene*>(this)->lineType(type);
 }
 
+namespace {
+
+void validateLines(const LineSettings& lines, const std::string& prefix) {
+  for (LineType t : sceneLineTypes()) {
+    const std::string field = prefix + toString(t);
+    const LineTypeSettings& l = lines[std::size_t(t)];
+    validateThreshold(l.threshold, field + ".threshold");
+    requireFinite(l.trim, field + ".trim");
+    for (double level : l.levels) requireFinite(level, field + ".levels");
+    validateStyle(l.visible, field + ".visible");
+    validateStyle(l.hidden, field + ".hidden");
+  }
+}
+
+void validateVolume(const SceneVolume& v) {
+  if (!v.enabled()) return;
+  if (v.step < 1 || v.step > 16) throw ParameterError("volume.step must be in 1..16 (got " + std::to_string(v.step) + ")");
+  if (v.surfaces.empty()) throw ParameterError("volume.surfaces must hold at least one isosurface");
+  for (std::size_t i = 0; i < v.surfaces.size(); ++i) {
+    const SceneSurface& surface = v.surfaces[i];
+    const std::string field = "volume.surfaces[" + std::to_string(i) + "].";
+    requireFinite(surface.isovalue, field + "isovalue");
+    if (surface.smoothing < 0 || surface.smoothing > 1000)
+      throw ParameterError(field + "smoothing must be in 0..1000 passes (got " + std::to_string(surface.smoothing) + ")");
+    validateLines(surface.lines, field + "lines.");
+  }
+  if (v.raw) {
+    for (int d : v.raw->dims)
+      if (d < 1) throw ParameterError("volume.raw.dims must all be >= 1 (got " + std::to_string(d) + ")");
+    requireFinite(v.raw->spacing, "volume.raw.spacing");
+    if (!(v.raw->spacing.x > 0 && v.raw->spacing.y > 0 && v.raw->spacing.z > 0))
+      throw ParameterError("volume.raw.spacing must be > 0 on every axis");
+  }
+}
+
+}  // namespace
+
 void validateScene(const Scene& s) {
-  if (s.mesh.path.empty()) throw ParameterError("mesh.path must not be empty");
+  if (s.mesh.path.empty() && !s.volume.enabled())
+    throw ParameterError("mesh.path must not be empty (or give a volume)");
   if (s.shading.toonBands < 1 || s.shading.toonBands > 64)
     throw ParameterError("shading.toon_bands must be in 1..64 (got " + std::to_string(s.shading.toonBands) + ")");
   requireAtLeast(s.shading.ambient, 0, "shading.ambient");
@@ -227,15 +277,8 @@ void validateScene(const Scene& s) {
   for (std::size_t i = 0; i < s.lights.auxiliary.size(); ++i)
     validateLight(s.lights.auxiliary[i], "lights.auxiliary[" + std::to_string(i) + "]");
 
-  for (LineType t : sceneLineTypes()) {
-    const std::string field = "lines." + toString(t);
-    const LineTypeSettings& l = s.lineType(t);
-    validateThreshold(l.threshold, field + ".threshold");
-    requireFinite(l.trim, field + ".trim");
-    for (double level : l.levels) requireFinite(level, field + ".levels");
-    validateStyle(l.visible, field + ".visible");
-    validateStyle(l.hidden, field + ".hidden");
-  }
+  validateLines(s.lines, "lines.");
+  validateVolume(s.volume);
 
   // Large enough for print, small enough that a typo cannot ask cairo for terabytes.
   constexpr int kMaxSide = 32768;

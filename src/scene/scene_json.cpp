@@ -51,37 +51,6 @@ Background backgroundFromString(const std::string& s) {
 const char* toString(Background b) { return b == Background::White ? "white" : "transparent"; }
 
 
-void readLineType(Reader& parent, LineType type, LineTypeSettings& l) {
-  const std::string name = toString(type);
-  const char* key = name.c_str();
-  const json* j = parent.find(key);
-  if (!j) return;
-  Reader r(*j, parent.field(key), parent.file());
-  r.boolean("enabled", l.enabled);
-  // Only the types that have a trim, levels or on_creases accept those keys.
-  if (hasTrim(type)) r.number("trim", l.trim);
-  if (lineTypeInfo(type).hasLevels) r.numbers("levels", l.levels);
-  if (lineTypeInfo(type).hasOnCreases) r.boolean("on_creases", l.onCreases);
-  r.boolean("fade_by_strength", l.fadeByStrength);
-  if (const json* t = r.find("threshold")) {
-    const std::string name = r.field("threshold");
-    if (t->is_number()) {
-      l.threshold = {StrengthThreshold::Mode::Absolute, r.toNumber(*t, name)};
-    } else if (t->is_string()) {
-      try {
-        l.threshold = parseStrengthThreshold(t->get<std::string>());
-      } catch (const std::exception& e) {
-        r.fail(name + ": " + e.what());
-      }
-    } else {
-      r.fail(name + " must be a number or a string such as \"0.2\" or \"p60\" (got " + t->dump() + ")");
-    }
-  }
-  readStyle(r, "visible", l.visible);
-  readStyle(r, "hidden", l.hidden);
-  r.finish();
-}
-
 void readCamera(Reader& parent, SceneCamera& c) {
   const json* j = parent.find("camera");
   if (!j) return;
@@ -173,9 +142,10 @@ Scene readScene(const json& root, const std::string& file, const std::string& ba
     r.fail("unsupported scene format version " + version->dump() + " (this build reads version 1)");
 
   Scene s;
+  detail::readVolume(r, s.volume);
   const json* mesh = r.find("mesh");
-  if (!mesh) r.fail("mesh is required");
-  {
+  if (!mesh && !s.volume.enabled()) r.fail("mesh is required (or a volume)");
+  if (mesh) {
     Reader rm(*mesh, "mesh", file);
     if (!rm.has("path")) rm.fail("mesh.path is required");
     rm.string("path", s.mesh.path);
@@ -192,11 +162,7 @@ Scene readScene(const json& root, const std::string& file, const std::string& ba
   }
   readCamera(r, s.camera);
   readLights(r, s.lights);
-  if (const json* l = r.find("lines")) {
-    Reader rl(*l, "lines", file);
-    for (LineType t : sceneLineTypes()) readLineType(rl, t, s.lineType(t));
-    rl.finish();
-  }
+  detail::readLines(r, s.lines);
   if (const json* o = r.find("output")) {
     Reader ro(*o, "output", file);
     ro.integer("width", s.output.width);
@@ -230,9 +196,10 @@ Scene readScene(const json& root, const std::string& file, const std::string& ba
   } catch (const ParameterError& e) {
     throw InputError(file + ": " + e.what());
   }
-  if (!baseDir.empty() && fs::path(s.mesh.path).is_relative())
+  if (!baseDir.empty() && !s.mesh.path.empty() && fs::path(s.mesh.path).is_relative())
     s.mesh.path = (fs::path(baseDir) / s.mesh.path).lexically_normal().string();
-  for (std::string* path : {&s.style.paper.image, &s.shading.example.style, &s.shading.example.source})
+  for (std::string* path :
+       {&s.style.paper.image, &s.shading.example.style, &s.shading.example.source, &s.volume.path})
     if (!baseDir.empty() && !path->empty() && fs::path(*path).is_relative())
       *path = (fs::path(baseDir) / *path).lexically_normal().string();
   return s;
@@ -314,12 +281,77 @@ std::string oneLine(std::string s) {
 
 }  // namespace
 
+namespace detail {
+
+namespace {
+void readLineType(Reader& parent, LineType type, LineTypeSettings& l) {
+  const std::string name = toString(type);
+  const char* key = name.c_str();
+  const json* j = parent.find(key);
+  if (!j) return;
+  Reader r(*j, parent.field(key), parent.file());
+  r.boolean("enabled", l.enabled);
+  // Only the types that have a trim, levels or on_creases accept those keys.
+  if (hasTrim(type)) r.number("trim", l.trim);
+  if (lineTypeInfo(type).hasLevels) r.numbers("levels", l.levels);
+  if (lineTypeInfo(type).hasOnCreases) r.boolean("on_creases", l.onCreases);
+  r.boolean("fade_by_strength", l.fadeByStrength);
+  if (const json* t = r.find("threshold")) {
+    const std::string name = r.field("threshold");
+    if (t->is_number()) {
+      l.threshold = {StrengthThreshold::Mode::Absolute, r.toNumber(*t, name)};
+    } else if (t->is_string()) {
+      try {
+        l.threshold = parseStrengthThreshold(t->get<std::string>());
+      } catch (const std::exception& e) {
+        r.fail(name + ": " + e.what());
+      }
+    } else {
+      r.fail(name + " must be a number or a string such as \"0.2\" or \"p60\" (got " + t->dump() + ")");
+    }
+  }
+  readStyle(r, "visible", l.visible);
+  readStyle(r, "hidden", l.hidden);
+  r.finish();
+}
+
+}  // namespace
+
+void readLines(Reader& parent, LineSettings& lines) {
+  const json* l = parent.find("lines");
+  if (!l) return;
+  Reader r(*l, parent.field("lines"), parent.file());
+  for (LineType t : sceneLineTypes()) readLineType(r, t, lines[std::size_t(t)]);
+  r.finish();
+}
+
+ojson linesJson(const LineSettings& lines) {
+  ojson out;
+  for (LineType t : sceneLineTypes()) {
+    const LineTypeSettings& l = lines[std::size_t(t)];
+    ojson& entry = out[toString(t)];
+    entry = {{"enabled", l.enabled},
+             {"threshold", toString(l.threshold)},
+             {"visible", style(l.visible)},
+             {"hidden", style(l.hidden)}};
+    if (hasTrim(t)) entry["trim"] = l.trim;
+    if (lineTypeInfo(t).hasLevels) entry["levels"] = l.levels;
+    if (lineTypeInfo(t).hasOnCreases) entry["on_creases"] = l.onCreases;
+    entry["fade_by_strength"] = l.fadeByStrength;
+  }
+  return out;
+}
+
+}  // namespace detail
+
 std::string toJson(const Scene& s, const std::string& baseDir) {
   ojson j;
   j["photic_scene"] = kFormatVersion;
-  j["mesh"] = {{"path", relativeFilePath(s.mesh.path, baseDir)},
-               {"reject_non_manifold", s.mesh.rejectNonManifold},
-               {"weld_vertices", s.mesh.weldVertices}};
+  // A volume scene has no mesh file: its surfaces stand in for it.
+  if (!s.volume.enabled() || !s.mesh.path.empty())
+    j["mesh"] = {{"path", relativeFilePath(s.mesh.path, baseDir)},
+                 {"reject_non_manifold", s.mesh.rejectNonManifold},
+                 {"weld_vertices", s.mesh.weldVertices}};
   j["geometry"] = {{"smooth_normals", s.geometry.smoothNormals},
                    {"smoothing_radius", s.geometry.smoothingRadius},
                    {"curvature_smoothing", s.geometry.curvatureSmoothing}};
@@ -341,20 +373,7 @@ std::string toJson(const Scene& s, const std::string& baseDir) {
   j["lights"] = {{"main", {{"type", toString(s.lights.main)}, {"intensity", s.lights.mainIntensity}}},
                  {"auxiliary", aux}};
 
-  ojson lines;
-  for (LineType t : sceneLineTypes()) {
-    const LineTypeSettings& l = s.lineType(t);
-    ojson& entry = lines[toString(t)];
-    entry = {{"enabled", l.enabled},
-             {"threshold", toString(l.threshold)},
-             {"visible", style(l.visible)},
-             {"hidden", style(l.hidden)}};
-    if (hasTrim(t)) entry["trim"] = l.trim;
-    if (lineTypeInfo(t).hasLevels) entry["levels"] = l.levels;
-    if (lineTypeInfo(t).hasOnCreases) entry["on_creases"] = l.onCreases;
-    entry["fade_by_strength"] = l.fadeByStrength;
-  }
-  j["lines"] = lines;
+  j["lines"] = detail::linesJson(s.lines);
   j["output"] = {{"width", s.output.width},
                  {"height", s.output.height},
                  {"background", toString(s.output.background)},
@@ -372,6 +391,10 @@ std::string toJson(const Scene& s, const std::string& baseDir) {
   j["strokes"] = detail::strokesJson(s.strokes);
   j["style"] = detail::sceneStyleJson(s.style);
   if (!s.style.paper.image.empty()) j["style"]["paper"]["image"] = relativeFilePath(s.style.paper.image, baseDir);
+  if (s.volume.enabled()) {
+    j["volume"] = detail::volumeJson(s.volume);
+    j["volume"]["path"] = relativeFilePath(s.volume.path, baseDir);
+  }
   return compactNumberArrays(j.dump(2)) + "\n";
 }
 

@@ -14,20 +14,32 @@ std::string statsJson(const RenderResult& r) {
                {"faces", r.mesh.faces},
                {"warnings", r.mesh.warnings}};
   j["image"] = {{"width", r.drawing.width}, {"height", r.drawing.height}};
-  ojson lines = ojson::object();
-  for (const LineTypeStats& s : r.lines) {
-    lines[toString(s.type)] = {{"candidates", s.candidates},
-                               {"polylines", s.polylines},
-                               {"visible_pieces", s.visiblePieces},
-                               {"hidden_pieces", s.hiddenPieces},
-                               {"vertices", s.vertices},
-                               {"threshold", s.threshold},
-                               {"visible_length_model", s.visibleLengthModel},
-                               {"hidden_length_model", s.hiddenLengthModel},
-                               {"visible_length_px", s.visibleLengthPixels},
-                               {"hidden_length_px", s.hiddenLengthPixels}};
+  auto linesJson = [](const std::vector<LineTypeStats>& stats) {
+    ojson lines = ojson::object();
+    for (const LineTypeStats& s : stats) {
+      lines[toString(s.type)] = {{"candidates", s.candidates},
+                                 {"polylines", s.polylines},
+                                 {"visible_pieces", s.visiblePieces},
+                                 {"hidden_pieces", s.hiddenPieces},
+                                 {"vertices", s.vertices},
+                                 {"threshold", s.threshold},
+                                 {"visible_length_model", s.visibleLengthModel},
+                                 {"hidden_length_model", s.hiddenLengthModel},
+                                 {"visible_length_px", s.visibleLengthPixels},
+                                 {"hidden_length_px", s.hiddenLengthPixels}};
+    }
+    return lines;
+  };
+  j["lines"] = linesJson(r.lines);
+  if (!r.surfaces.empty()) {
+    ojson surfaces = ojson::array();
+    for (const SurfaceResult& s : r.surfaces)
+      surfaces.push_back({{"label", s.label},
+                          {"vertices", s.mesh.vertices},
+                          {"faces", s.mesh.faces},
+                          {"lines", linesJson(s.lines)}});
+    j["surfaces"] = surfaces;
   }
-  j["lines"] = lines;
   if (r.strokes) {
     const StrokeStats& s = *r.strokes;
     ojson levels = ojson::array();

@@ -26,6 +26,7 @@
 #include "photic/style/modifiers.h"
 #include "photic/style/thickness.h"
 #include "photic/visibility/visibility.h"
+#include "photic/volume/volume.h"
 
 namespace photic {
 
@@ -247,18 +248,59 @@ struct SceneStyle {
   bool operator==(const SceneStyle&) const = default;
 };
 
+// Every line type's settings, indexed by LineType; as a new scene has them
+// (each type's row of the line-type table, lines/extract.h).
+using LineSettings = std::array<LineTypeSettings, kLineTypeCount>;
+LineSettings defaultLineSettings();
+
+// One isosurface of a volume scene (docs/volumes.md, SPEC §1.7) and the line
+// types it is drawn with; the camera, lights, output and styles are the
+// scene's.
+struct SceneSurface {
+  std::string name;    // names its layers and stats; "" = "iso <isovalue>"
+  double isovalue = 0;
+  int smoothing = 0;   // Taubin passes after extraction (IsosurfaceOptions)
+  LineSettings lines = defaultLineSettings();
+
+  LineTypeSettings& lineType(LineType type) { return lines[std::size_t(type)]; }
+  const LineTypeSettings& lineType(LineType type) const { return lines[std::size_t(type)]; }
+  std::string label() const;  // name, or "iso <isovalue>"
+  bool operator==(const SceneSurface&) const = default;
+};
+
+// A volume (CT, MRI, simulation output) drawn through its isosurfaces. When
+// `path` is set it stands in for the scene's mesh: each surface is extracted
+// (volume/isosurface.h), normalised by the volume's bounding box (so every
+// surface shares one working space and the camera frames the volume) and
+// drawn through the mesh pipeline with its own line types. The surfaces do
+// not hide each other's lines: each is tested against its own faces only,
+// the illustrators' see-through convention (an outer skin in contours over
+// the inner structure). The last surface is the focus: the scene's
+// auxiliary lights, shading, strokes, style and example shading apply to
+// it; the others are drawn as plain lines under the main light.
+struct SceneVolume {
+  std::string path;                    // as usable from the current directory (scene files store it relative)
+  std::optional<RawVolumeHeader> raw;  // what a header-less .raw holds
+  int step = 1;                        // IsosurfaceOptions::step, 1..16
+  std::vector<SceneSurface> surfaces;  // drawn in order, later ones on top
+
+  bool enabled() const { return !path.empty(); }
+  bool operator==(const SceneVolume&) const = default;
+};
+
 struct Scene {
   SceneMesh mesh;
   SceneGeometry geometry;
   SceneCamera camera;
   SceneLights lights;
   // Settings of every line type, indexed by LineType (see lineType()).
-  std::array<LineTypeSettings, kLineTypeCount> lines;
+  LineSettings lines;
   SceneOutput output;
   SceneShading shading;
   VisibilityParameters visibility;
   SceneStrokes strokes;
   SceneStyle style;
+  SceneVolume volume;  // when enabled, drawn instead of the mesh
 
   // Starts from the artist-facing defaults (see defaultScene()).
   Scene();

@@ -20,6 +20,7 @@
 #include "photic/scene/frame.h"
 #include "photic/scene/styled.h"
 #include "photic/visibility/visibility.h"
+#include "photic/volume/volume.h"
 
 namespace photic {
 
@@ -27,6 +28,13 @@ struct MeshSummary {
   std::string path;
   std::size_t vertices = 0, faces = 0;
   std::vector<std::string> warnings;  // what cleaning changed, one line each
+};
+
+// One isosurface of a volume scene, as rendered.
+struct SurfaceResult {
+  std::string label;                 // SceneSurface::label()
+  MeshSummary mesh;                  // the extracted, cleaned surface
+  std::vector<LineTypeStats> lines;  // its enabled types
 };
 
 struct RenderResult {
@@ -48,6 +56,9 @@ struct RenderResult {
   // The example shading's counts and timings, when the scene has an example
   // (example_shading.h).
   std::optional<ExampleStats> example;
+  // A volume scene's surfaces, in order (the last is the focus, whose mesh,
+  // lines, frame and later stages are also the fields above).
+  std::vector<SurfaceResult> surfaces;
 
   void addTiming(const std::string& stage, double ms) { timingsMs.emplace_back(stage, ms); }
 };
@@ -106,6 +117,15 @@ class RenderSession {
   std::shared_ptr<const Geometry> sharedGeometry() const;
   // The ray-casting structure of the mesh, built on first use.
   const OcclusionTester& occlusion();
+  // For a volume scene (Scene::volume), mesh(), geometry() and occlusion()
+  // are those of its focus surface, the last one.
+  // A volume scene's volume after prepare(); nullptr for a mesh scene.
+  std::shared_ptr<const Volume> volume() const;
+
+  // A mesh made in memory (a volume's isosurface) drawn in place of the
+  // scene's mesh file by the following prepare()/render() calls; a new
+  // pointer counts as a new mesh. nullptr goes back to the file.
+  void useMesh(std::shared_ptr<const LoadedMesh> mesh);
 
  private:
   struct State;

@@ -49,6 +49,20 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc photo)
 # nanoflann (header-only kd-tree): the approximate nearest-neighbour search of
 # the synthesis stage's image analogies (SPEC §6, docs/synthesis.md).
 find_package(nanoflann CONFIG REQUIRED)
+# nifticlib (Debian's libnifti-dev): the reference NIfTI-1/-2 reader of the
+# volume stage (.nii, .nii.gz; docs/volumes.md). libnifti2 reads both
+# versions; the NIfTI-1-only libniftiio would clash with it symbol for symbol.
+# Found by hand: Debian 12's NIFTIConfig.cmake is unusable (its targets name
+# /usr/lib/libznz.so.3.0.0 without the multiarch folder and tools the -dev
+# package does not ship, so find_package(NIFTI CONFIG) stops the configure).
+find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
+find_library(NIFTI2_LIBRARY nifti2 REQUIRED)
+find_library(NIFTI_ZNZ_LIBRARY znz REQUIRED)
+add_library(photic_nifti INTERFACE)
+target_include_directories(photic_nifti SYSTEM INTERFACE ${NIFTI_INCLUDE_DIR})
+target_link_libraries(photic_nifti INTERFACE ${NIFTI2_LIBRARY} ${NIFTI_ZNZ_LIBRARY})
+# zlib: the compressed blocks of MetaImage, VTK XML and gzipped INRIMAGE files.
+find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -73,7 +87,8 @@ target_compile_definitions(photic_core PRIVATE _USE_MATH_DEFINES)
 target_link_libraries(photic_core
   PUBLIC TBB::tbb
   PRIVATE OpenMeshCore OpenMeshTools nlohmann_json::nlohmann_json embree Eigen3::Eigen Spectra::Spectra nanoflann::nanoflann
-          OpenImageIO::OpenImageIO PkgConfig::CAIRO opencv_core opencv_imgproc opencv_photo)
+          OpenImageIO::OpenImageIO PkgConfig::CAIRO opencv_core opencv_imgproc opencv_photo
+          photic_nifti ZLIB::ZLIB)
 
 if(PHOTIC_FUZZ)
   add_subdirectory(fuzz)
@@ -133,6 +148,11 @@ if(PHOTIC_BUILD_TESTS)
       endif()
     endif()
   endforeach()
+endif()
+
+# The volume tests write gzip and zlib streams of their own to read back.
+if(TARGET test_volume)
+  target_link_libraries(test_volume PRIVATE ZLIB::ZLIB)
 endif()
 
 # ---- photic: the interactive GUI (app/photic, shaders/, tests/gui) ----------

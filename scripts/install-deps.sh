@@ -9,6 +9,7 @@ PKGS=(
   libopenmesh-dev libeigen3-dev libspectra-dev
   libopenimageio-dev openimageio-tools python3-imath
   libopencv-dev python3-opencv libnanoflann-dev
+  libnifti-dev zlib1g-dev
   libglfw3-dev libglm-dev libimgui-dev libegl-dev libgl1-mesa-dri mesa-utils xvfb xauth
   nlohmann-json3-dev libcli11-dev libembree-dev libcairo2-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,0 +1,5 @@
+#include <gtest/gtest.h>
+
+#include "photic/volume/volume.h"
+
+TEST(VolumeReaders, Placeholder) {}

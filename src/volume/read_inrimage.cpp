@@ -57,7 +57,8 @@ InrHeader parseHeader(const std::string& path, std::string_view header) {
     if (axis >= 0 || key == "VDIM") {
       const std::optional<long long> n = parseInteger(value);
       if (!n || *n < 1 || *n > (1 << 30)) fail(path, std::string(key) + " must be a positive integer, not " + quote(value));
-      (axis >= 0 ? h.dim[axis] : h.vdim) = int(*n);
+      if (axis >= 0) h.dim[axis] = int(*n);
+      else h.vdim = int(*n);
     } else if (key == "TYPE") {
       h.type = std::string(value);
     } else if (key == "PIXSIZE") {

@@ -33,17 +33,8 @@ struct MetaHeader {
   std::size_t dataStart = 0;  // for LOCAL: just past the ElementDataFile line
 };
 
-std::optional<SampleType> metaType(std::string_view t) {
-  if (t == "MET_UCHAR") return SampleType::UInt8;
-  if (t == "MET_CHAR") return SampleType::Int8;
-  if (t == "MET_USHORT") return SampleType::UInt16;
-  if (t == "MET_SHORT") return SampleType::Int16;
-  if (t == "MET_UINT") return SampleType::UInt32;
-  if (t == "MET_INT") return SampleType::Int32;
-  if (t == "MET_FLOAT") return SampleType::Float32;
-  if (t == "MET_DOUBLE") return SampleType::Float64;
-  return std::nullopt;
-}
+constexpr SampleTypeNames kMetaTypes = {"MET_UCHAR", "MET_CHAR",  "MET_USHORT", "MET_SHORT",
+                                        "MET_UINT",  "MET_INT",   "MET_FLOAT",  "MET_DOUBLE"};
 
 bool boolean(const std::string& path, std::string_view key, std::string_view value) {
   const std::string v = lower(value);
@@ -81,10 +72,8 @@ MetaHeader parseHeader(const std::string& path, std::string_view bytes) {
       if (!m) fail(path, std::string(kv->first) + " must be 9 finite numbers, not " + quote(value));
       for (int a = 0; a < 3; ++a) h.axes[a] = {(*m)[3 * a], (*m)[3 * a + 1], (*m)[3 * a + 2]};
     } else if (key == "elementtype") {
-      h.type = metaType(value);
-      if (!h.type)
-        fail(path, "unsupported ElementType " + quote(value) +
-                       " (supported: MET_UCHAR MET_CHAR MET_USHORT MET_SHORT MET_UINT MET_INT MET_FLOAT MET_DOUBLE)");
+      h.type = sampleTypeIn(kMetaTypes, value);
+      if (!h.type) fail(path, "unsupported ElementType " + quote(value) + " (supported: " + listed(kMetaTypes) + ")");
     } else if (key == "binarydatabyteordermsb" || key == "elementbyteordermsb") {
       h.bigEndian = boolean(path, kv->first, value);
     } else if (key == "binarydata") {

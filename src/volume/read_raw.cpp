@@ -7,10 +7,8 @@
 namespace photic::volume_io {
 
 Volume readRaw(const std::string& path, std::string_view bytes, const RawVolumeHeader& header) {
-  const std::optional<SampleType> type = sampleTypeNamed(header.sampleType);
-  if (!type)
-    fail(path, "unsupported sample type '" + header.sampleType +
-                   "' (supported: uint8 int8 uint16 int16 uint32 int32 float32 float64)");
+  const std::optional<SampleType> type = sampleTypeIn(kSampleTypeNames, header.sampleType);
+  if (!type) fail(path, "unsupported sample type " + quote(header.sampleType) + " (supported: " + listed(kSampleTypeNames) + ")");
   Volume v;
   v.dims = header.dims;
   v.spacing = header.spacing;

@@ -71,17 +71,7 @@ std::optional<std::string_view> attribute(std::string_view attrs, std::string_vi
   return std::nullopt;
 }
 
-std::optional<SampleType> xmlType(std::string_view t) {
-  if (t == "UInt8") return SampleType::UInt8;
-  if (t == "Int8") return SampleType::Int8;
-  if (t == "UInt16") return SampleType::UInt16;
-  if (t == "Int16") return SampleType::Int16;
-  if (t == "UInt32") return SampleType::UInt32;
-  if (t == "Int32") return SampleType::Int32;
-  if (t == "Float32") return SampleType::Float32;
-  if (t == "Float64") return SampleType::Float64;
-  return std::nullopt;
-}
+constexpr SampleTypeNames kXmlTypes = {"UInt8", "Int8", "UInt16", "Int16", "UInt32", "Int32", "Float32", "Float64"};
 
 struct Encoding {
   bool bigEndian = false;
@@ -216,10 +206,8 @@ Volume readVtkImage(const std::string& path, std::string_view bytes) {
   }
   if (!array) fail(path, scalars.empty() ? "no DataArray in PointData" : "no point data array named " + quote(scalars));
   const std::string_view typeName = attribute(array->attributes, "type").value_or("");
-  const std::optional<SampleType> type = xmlType(typeName);
-  if (!type)
-    fail(path, "unsupported DataArray type " + quote(typeName) +
-                   " (supported: UInt8 Int8 UInt16 Int16 UInt32 Int32 Float32 Float64)");
+  const std::optional<SampleType> type = sampleTypeIn(kXmlTypes, typeName);
+  if (!type) fail(path, "unsupported DataArray type " + quote(typeName) + " (supported: " + listed(kXmlTypes) + ")");
   const std::string_view components = attribute(array->attributes, "NumberOfComponents").value_or("1");
   if (components != "1")
     fail(path, "DataArray with " + std::string(components) + " components: only scalar arrays are read");

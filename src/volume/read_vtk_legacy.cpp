@@ -12,18 +12,8 @@ namespace photic::volume_io {
 
 namespace {
 
-std::optional<SampleType> legacyType(std::string_view t) {
-  const std::string s = lower(t);
-  if (s == "unsigned_char") return SampleType::UInt8;
-  if (s == "char") return SampleType::Int8;
-  if (s == "unsigned_short") return SampleType::UInt16;
-  if (s == "short") return SampleType::Int16;
-  if (s == "unsigned_int") return SampleType::UInt32;
-  if (s == "int") return SampleType::Int32;
-  if (s == "float") return SampleType::Float32;
-  if (s == "double") return SampleType::Float64;
-  return std::nullopt;
-}
+constexpr SampleTypeNames kLegacyTypes = {"unsigned_char", "char", "unsigned_short", "short",
+                                          "unsigned_int",  "int",  "float",          "double"};
 
 // The next line with something on it, or an InputError saying what was expected.
 std::string_view nextLine(const std::string& path, LineCursor& lines, const char* expected) {
@@ -85,10 +75,8 @@ Volume readVtkLegacy(const std::string& path, std::string_view bytes) {
   if (sw.empty() || lower(sw[0]) != "scalars")
     fail(path, "expected a SCALARS array after POINT_DATA, found " + quote(scalars));
   if (sw.size() < 3 || sw.size() > 4) fail(path, "expected 'SCALARS name type [components]', found " + quote(scalars));
-  const std::optional<SampleType> type = legacyType(sw[2]);
-  if (!type)
-    fail(path, "unsupported SCALARS type " + quote(sw[2]) +
-                   " (supported: unsigned_char char unsigned_short short unsigned_int int float double)");
+  const std::optional<SampleType> type = sampleTypeIn(kLegacyTypes, lower(sw[2]));
+  if (!type) fail(path, "unsupported SCALARS type " + quote(sw[2]) + " (supported: " + listed(kLegacyTypes) + ")");
   if (sw.size() == 4 && sw[3] != "1")
     fail(path, "SCALARS with " + std::string(sw[3]) + " components: only one component is read");
   std::size_t dataStart = lines.next;

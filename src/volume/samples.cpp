@@ -30,18 +30,7 @@ std::string readFileBytes(const std::string& path) {
 
 namespace {
 
-struct SampleInfo {
-  SampleType type;
-  const char* name;
-  int size;
-};
-constexpr SampleInfo kSamples[] = {
-    {SampleType::UInt8, "uint8", 1},     {SampleType::Int8, "int8", 1},       {SampleType::UInt16, "uint16", 2},
-    {SampleType::Int16, "int16", 2},     {SampleType::UInt32, "uint32", 4},   {SampleType::Int32, "int32", 4},
-    {SampleType::Float32, "float32", 4}, {SampleType::Float64, "float64", 8},
-};
-
-const SampleInfo& infoOf(SampleType t) { return kSamples[int(t)]; }
+constexpr int kSizes[] = {1, 1, 2, 2, 4, 4, 4, 8};
 
 template <class T>
 float sampleAt(const unsigned char* p, bool swap) {
@@ -63,13 +52,23 @@ std::string bytesCount(std::size_t n) { return std::to_string(n) + (n == 1 ? " b
 
 }  // namespace
 
-int sampleSize(SampleType t) { return infoOf(t).size; }
-const char* sampleTypeName(SampleType t) { return infoOf(t).name; }
-std::optional<SampleType> sampleTypeNamed(std::string_view name) {
-  for (const SampleInfo& s : kSamples)
-    if (name == s.name) return s.type;
+int sampleSize(SampleType t) { return kSizes[int(t)]; }
+std::string sampleTypeName(SampleType t) { return std::string(kSampleTypeNames[std::size_t(t)]); }
+std::optional<SampleType> sampleTypeIn(const SampleTypeNames& names, std::string_view name) {
+  for (std::size_t t = 0; t < names.size(); ++t)
+    if (name == names[t]) return SampleType(t);
   return std::nullopt;
 }
+
+std::string listed(const SampleTypeNames& names) {
+  std::string out;
+  for (std::string_view n : names) {
+    if (!out.empty()) out += ' ';
+    out += n;
+  }
+  return out;
+}
+
 
 std::vector<float> decodeSamples(std::string_view bytes, SampleType type, bool bigEndian, std::size_t count) {
   std::vector<float> out(count);

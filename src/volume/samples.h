@@ -33,9 +33,15 @@ std::string readFileBytes(const std::string& path);
 enum class SampleType { UInt8, Int8, UInt16, Int16, UInt32, Int32, Float32, Float64 };
 
 int sampleSize(SampleType t);
-// "uint8", "int16", "float32", ...: Volume::sampleType and RawVolumeHeader's names.
-const char* sampleTypeName(SampleType t);
-std::optional<SampleType> sampleTypeNamed(std::string_view name);
+// A format's own names of the eight types, in SampleType's order.
+using SampleTypeNames = std::array<std::string_view, 8>;
+// Ours: Volume::sampleType and RawVolumeHeader's names.
+inline constexpr SampleTypeNames kSampleTypeNames = {"uint8",  "int8",  "uint16",  "int16",
+                                                     "uint32", "int32", "float32", "float64"};
+std::string sampleTypeName(SampleType t);
+std::optional<SampleType> sampleTypeIn(const SampleTypeNames& names, std::string_view name);
+// The names as a list for an error message ("a b c").
+std::string listed(const SampleTypeNames& names);
 
 // Decodes exactly `count` samples from `bytes`; the caller has checked that
 // bytes holds count * sampleSize(type).

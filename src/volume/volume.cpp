@@ -57,7 +57,10 @@ constexpr Extension kExtensions[] = {
 
 std::string supportedList() {
   std::string out;
-  for (const Extension& e : kExtensions) out += std::string(out.empty() ? "" : " ") + e.suffix;
+  for (const Extension& e : kExtensions) {
+    if (!out.empty()) out += ' ';
+    out += e.suffix;
+  }
   return out;
 }
 

@@ -3,7 +3,6 @@
 // turned 90° about z), packed samples, zlib/gzip and base64 of our own.
 #pragma once
 #include <gtest/gtest.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <bit>
@@ -15,6 +14,7 @@
 
 #include "photic/core/error.h"
 #include "photic/volume/volume.h"
+#include "support/temp_dir.h"
 
 namespace photic::test {
 
@@ -81,24 +81,17 @@ inline std::string base64(const std::string& in) {
   return out;
 }
 
-// A folder of its own per test, removed after it.
+// A folder of its own per test (support/temp_dir.h), removed after it.
 class VolumeFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("photic-volume-" + std::to_string(::getpid()) + "-" + info->test_suite_name() + "-" + info->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string write(const std::string& name, const std::string& bytes) const {
     const std::string path = (dir_ / name).string();
     std::ofstream(path, std::ios::binary) << bytes;
     return path;
   }
 
-  fs::path dir_;
+  photic::testing::TempDir temp_{"photic-volume"};
+  const fs::path& dir_ = temp_.path;
 };
 
 // Dims, every sample, spacing, origin, axes and a far corner's world position.

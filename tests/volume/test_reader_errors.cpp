@@ -185,18 +185,13 @@ TEST(VolumeStatistics, RangeAndHistogramSkipNonFinite) {
 }
 
 TEST(VolumeFormats, ByExtensionIgnoringCase) {
-  EXPECT_EQ(volumeFormatOf("a/b.nii"), VolumeFormat::Nifti);
-  EXPECT_EQ(volumeFormatOf("B.NII.GZ"), VolumeFormat::Nifti);
-  EXPECT_EQ(volumeFormatOf("x.mhd"), VolumeFormat::MetaImage);
-  EXPECT_EQ(volumeFormatOf("x.MHA"), VolumeFormat::MetaImage);
-  EXPECT_EQ(volumeFormatOf("x.vti"), VolumeFormat::VtkImage);
-  EXPECT_EQ(volumeFormatOf("x.vtk"), VolumeFormat::VtkLegacy);
-  EXPECT_EQ(volumeFormatOf("x.inr"), VolumeFormat::Inrimage);
-  EXPECT_EQ(volumeFormatOf("x.inr.gz"), VolumeFormat::Inrimage);
-  EXPECT_EQ(volumeFormatOf("x.raw"), VolumeFormat::Raw);
-  EXPECT_EQ(volumeFormatOf("x.gz"), std::nullopt);
-  EXPECT_EQ(volumeFormatOf("x.obj"), std::nullopt);
-  EXPECT_EQ(volumeFormatOf(".nii"), std::nullopt);
+  const std::pair<const char*, std::optional<VolumeFormat>> cases[] = {
+      {"a/b.nii", VolumeFormat::Nifti},    {"B.NII.GZ", VolumeFormat::Nifti},     {"x.mhd", VolumeFormat::MetaImage},
+      {"x.MHA", VolumeFormat::MetaImage},  {"x.vti", VolumeFormat::VtkImage},     {"x.vtk", VolumeFormat::VtkLegacy},
+      {"x.inr", VolumeFormat::Inrimage},   {"x.inr.gz", VolumeFormat::Inrimage}, {"x.raw", VolumeFormat::Raw},
+      {"x.gz", std::nullopt},              {"x.obj", std::nullopt},               {".nii", std::nullopt},
+  };
+  for (const auto& [path, format] : cases) EXPECT_EQ(volumeFormatOf(path), format) << path;
 }
 
 }  // namespace

@@ -112,7 +112,7 @@ Volume readNifti(const std::string& path) {
   v.values = decodeSamples(bytes, *type, std::endian::native == std::endian::big, count);
   const double slope = image->scl_slope, inter = image->scl_inter;
   if (slope != 0 && std::isfinite(slope) && std::isfinite(inter) && !(slope == 1 && inter == 0))
-    for (float& x : v.values) x = float(x * slope + inter);
+    for (float& x : v.values) x = toFloat(x * slope + inter);
   v.sampleType = sampleTypeName(*type);
   return v;
 }

@@ -108,7 +108,9 @@ std::string arrayBytes(const std::string& path, std::string_view blob, const Enc
   std::size_t at = (3 + std::size_t(blocks)) * hw;
   if (blob.size() < at) fail(path, "truncated compressed data array: it ends inside its header");
   std::string out;
-  out.reserve(expected);
+  // Deflate packs at most about 1032:1, so a header cannot make us reserve
+  // more than the blocks could inflate to.
+  out.reserve(std::size_t(std::min<std::uint64_t>(expected, std::uint64_t(blob.size()) * 1032)));
   for (std::uint64_t b = 0; b < blocks; ++b) {
     const std::uint64_t size = word(3 + b);
     if (size > blob.size() - at)

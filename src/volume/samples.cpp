@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <type_traits>
 
 #include "photic/core/error.h"
 
@@ -28,6 +29,13 @@ std::string readFileBytes(const std::string& path) {
 
 // ---- samples ------------------------------------------------------------------
 
+float toFloat(double v) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  if (v > kMax) return std::numeric_limits<float>::infinity();
+  if (v < -kMax) return -std::numeric_limits<float>::infinity();
+  return float(v);
+}
+
 namespace {
 
 constexpr int kSizes[] = {1, 1, 2, 2, 4, 4, 4, 8};
@@ -40,7 +48,8 @@ float sampleAt(const unsigned char* p, bool swap) {
     for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
   T v;
   std::memcpy(&v, b, sizeof(T));
-  return float(v);
+  if constexpr (std::is_same_v<T, double>) return toFloat(v);
+  else return float(v);
 }
 
 template <class T>
@@ -123,7 +132,7 @@ std::vector<float> parseAsciiSamples(const std::string& path, std::string_view t
     }
     const std::optional<double> v = parseReal(token);
     if (!v) fail(path, "sample " + std::to_string(out.size()) + " is not a number: " + quote(token));
-    out.push_back(float(*v));
+    out.push_back(toFloat(*v));
   }
   if (out.size() < count)
     fail(path, "truncated: expected " + std::to_string(count) + " ASCII samples, found " + std::to_string(out.size()));

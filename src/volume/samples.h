@@ -43,6 +43,10 @@ std::optional<SampleType> sampleTypeIn(const SampleTypeNames& names, std::string
 // The names as a list for an error message ("a b c").
 std::string listed(const SampleTypeNames& names);
 
+// A double as the nearest float, ±infinity beyond float's range (a
+// conversion C++ leaves undefined).
+float toFloat(double v);
+
 // Decodes exactly `count` samples from `bytes`; the caller has checked that
 // bytes holds count * sampleSize(type).
 std::vector<float> decodeSamples(std::string_view bytes, SampleType type, bool bigEndian, std::size_t count);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "photic/core/error.h"
 #include "photic/volume/volume.h"
@@ -34,6 +35,16 @@ TEST_F(RawRead, LittleAndBigEndianWithSkippedHeader) {
   const Volume big = readVolume(write("b.RAW", "HEADER!" + pack<double>(testValues(), true)), h);
   expectTestVolume(big, kIdentity, Vec3{0, 0, 0});
   EXPECT_EQ(big.sampleType, "float64");
+}
+
+TEST_F(RawRead, NaNKeptAndDoublesBeyondFloatBecomeInfinite) {
+  const RawVolumeHeader h{{3, 1, 1}, "float64", {1, 1, 1}, false, 0};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Volume v = readVolume(write("a.raw", pack<double>({1e300, nan, -1e300}, false)), h);
+  EXPECT_EQ(v.values[0], std::numeric_limits<float>::infinity());
+  EXPECT_TRUE(std::isnan(v.values[1]));
+  EXPECT_EQ(v.values[2], -std::numeric_limits<float>::infinity());
+  EXPECT_EQ(valueRange(v).max, 0.0f);  // no finite sample
 }
 
 // ---- MetaImage ----------------------------------------------------------------

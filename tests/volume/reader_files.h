@@ -81,6 +81,47 @@ inline std::string base64(const std::string& in) {
   return out;
 }
 
+// A NIfTI-1 header written byte by byte from the standard's layout (348
+// bytes, then 4 bytes of extension flags, data at 352); int16 by default.
+struct NiftiHeader {
+  bool bigEndian = false;
+  std::int16_t datatype = 4, bitpix = 16;  // DT_INT16
+  float slope = 0, inter = 0;
+  std::int16_t qformCode = 0, sformCode = 0;
+  float quatern[3] = {0, 0, 0};
+  float qoffset[3] = {0, 0, 0};
+  float srow[3][4] = {};
+  float pixdim[3] = {float(kSpacing.x), float(kSpacing.y), float(kSpacing.z)};
+};
+
+template <class T>
+inline void put(std::string& bytes, std::size_t at, T value, bool bigEndian) {
+  bytes.replace(at, sizeof(T), pack<T>({double(value)}, bigEndian));
+}
+
+inline std::string niftiHeader(const NiftiHeader& h) {
+  std::string b(352, '\0');
+  const bool be = h.bigEndian;
+  put<std::int32_t>(b, 0, 348, be);
+  const std::int16_t dim[8] = {3, kNx, kNy, kNz, 1, 1, 1, 1};
+  for (int d = 0; d < 8; ++d) put<std::int16_t>(b, 40 + 2 * d, dim[d], be);
+  put<std::int16_t>(b, 70, h.datatype, be);
+  put<std::int16_t>(b, 72, h.bitpix, be);
+  put<float>(b, 76, 1.0f, be);  // qfac
+  for (int d = 0; d < 3; ++d) put<float>(b, 80 + 4 * d, h.pixdim[d], be);
+  put<float>(b, 108, 352.0f, be);
+  put<float>(b, 112, h.slope, be);
+  put<float>(b, 116, h.inter, be);
+  put<std::int16_t>(b, 252, h.qformCode, be);
+  put<std::int16_t>(b, 254, h.sformCode, be);
+  for (int d = 0; d < 3; ++d) put<float>(b, 256 + 4 * d, h.quatern[d], be);
+  for (int d = 0; d < 3; ++d) put<float>(b, 268 + 4 * d, h.qoffset[d], be);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) put<float>(b, 280 + 16 * r + 4 * c, h.srow[r][c], be);
+  b.replace(344, 4, std::string("n+1\0", 4));
+  return b;
+}
+
 // A folder of its own per test (support/temp_dir.h), removed after it.
 class VolumeFiles : public ::testing::Test {
  protected:

@@ -159,6 +159,7 @@ void openDocument(AppState& state, const std::string& path) {
   // A fresh session: if anything below fails, the open document (and a light
   // optimisation reading its geometry) keeps its own.
   auto session = std::make_shared<RenderSession>();
+  session->setInteractive(true);  // a large volume's view from a coarser grid (pipeline.h)
   session->prepare(scene);
   ViewRender render = renderView(*session, scene, state.view.viewport);
 
@@ -220,6 +221,13 @@ void writeDrawing(const RenderResult& result, const Scene& scene, const std::str
 void exportDrawing(const Document& document, const ViewState& view, const std::string& path) {
   checkExportPath(path);
   const Scene scene = exportScene(document, view, path);
+  if (scene.volume.enabled()) {
+    // The view's session draws the surfaces from a coarser grid; the export
+    // extracts them at the scene's step.
+    RenderSession full;
+    writeDrawing(full.render(scene), scene, path);
+    return;
+  }
   writeDrawing(document.session->render(scene), scene, path);
 }
 

@@ -80,6 +80,10 @@ void drawVolumeSection(Ui& ui, AppState& state) {
   ImGui::Text("%s", std::filesystem::path(volume->path).filename().string().c_str());
   ImGui::Text("%d x %d x %d %s, voxel %.3g x %.3g x %.3g", volume->dims[0], volume->dims[1], volume->dims[2],
               volume->sampleType.c_str(), volume->spacing.x, volume->spacing.y, volume->spacing.z);
+  const auto& result = state.view.render.result;
+  if (result && !result->surfaces.empty() && result->surfaces.front().step > scene.volume.step)
+    ImGui::TextWrapped("the view samples every %d%s voxel for speed; exports use the voxel step below",
+                       result->surfaces.front().step, result->surfaces.front().step == 2 ? "nd" : result->surfaces.front().step == 3 ? "rd" : "th");
   const float width = std::max(120.f, ImGui::GetContentRegionAvail().x);
   ImGui::PlotHistogram("##histogram", plot.heights.data(), int(plot.heights.size()), 0, nullptr, 0, FLT_MAX,
                        ImVec2(width, 56));

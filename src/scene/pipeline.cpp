@@ -170,6 +170,8 @@ const OcclusionTester& RenderSession::occlusion() {
 
 std::shared_ptr<const Volume> RenderSession::volume() const { return state_->volume.volume(); }
 
+void RenderSession::setInteractive(bool interactive) { state_->volume.setInteractive(interactive); }
+
 void RenderSession::useMesh(std::shared_ptr<const LoadedMesh> mesh) { state_->given = std::move(mesh); }
 
 void RenderSession::prepare(const Scene& scene) {

@@ -56,6 +56,15 @@ MeshTransform VolumeStage::workingSpace(const Volume& v) {
   return t;
 }
 
+int VolumeStage::interactiveStep(const Volume& v) {
+  // Marching cubes crosses about c V^(2/3) cells of a V-voxel volume (c ≈
+  // 12.8 on the bundled brain's outer surface), so a step s leaves about
+  // c V^(2/3) / s² faces: the step that leaves 60,000.
+  constexpr double kFacesPerVoxelArea = 12.8, kFaces = 60000;
+  const double faces = kFacesPerVoxelArea * std::pow(double(v.voxelCount()), 2.0 / 3.0);
+  return std::max(1, int(std::lround(std::sqrt(faces / kFaces))));
+}
+
 Scene VolumeStage::surfaceScene(const Scene& scene, std::size_t index) {
   const SceneSurface& surface = scene.volume.surfaces[index];
   Scene s = scene;
@@ -102,14 +111,15 @@ void VolumeStage::prepare(const Scene& scene) {
     const SceneSurface& ss = sv.surfaces[i];
     Surface& surface = surfaces_[i];
     if (!surface.session) surface.session = std::make_unique<RenderSession>();
-    const SurfaceKey sk{ss.isovalue, ss.smoothing, sv.step};
+    const int step = std::max(sv.step, interactive_ ? interactiveStep(*volume_) : 1);
+    const SurfaceKey sk{ss.isovalue, ss.smoothing, step};
     if (surface.key == sk) continue;
     if (!(ss.isovalue > range_.min && ss.isovalue < range_.max))
       throw ParameterError("volume.surfaces[" + std::to_string(i) + "].isovalue " + number(ss.isovalue) +
                            " is outside the values of " + sv.path + " (" + number(range_.min) + " to " +
                            number(range_.max) + ")");
     const auto start = std::chrono::steady_clock::now();
-    const TriMesh world = isosurface(*volume_, ss.isovalue, {sv.step, ss.smoothing});
+    const TriMesh world = isosurface(*volume_, ss.isovalue, {step, ss.smoothing});
     auto loaded = std::make_shared<LoadedMesh>();
     loaded->path = sv.path + " (" + ss.label() + ")";
     if (world.faces.empty())
@@ -118,13 +128,17 @@ void VolumeStage::prepare(const Scene& scene) {
     PolygonSoup soup;
     soup.positions = world.positions;
     soup.triangles = world.faces;
-    loaded->mesh = cleanPolygonSoup(soup, loaded->path, MeshCleanOptions{}, &loaded->report);
+    // Marching cubes makes one vertex per crossed grid edge: nothing to weld.
+    MeshCleanOptions clean;
+    clean.weldCoincidentVertices = false;
+    loaded->mesh = cleanPolygonSoup(soup, loaded->path, clean, &loaded->report);
     reorderForLocality(loaded->mesh);
     loaded->transform = transform_;
     applyTransform(loaded->mesh, transform_);
     surface.session->useMesh(std::move(loaded));
     surface.extractMs += msSince(start);
     surface.key = sk;
+    surface.step = step;
   }
   for (std::size_t i = 0; i < surfaces_.size(); ++i) surfaces_[i].session->prepare(surfaceScene(scene, i));
 }
@@ -143,7 +157,7 @@ RenderResult VolumeStage::render(const Scene& scene, const std::function<bool(do
     surface.extractMs = 0;
     for (const auto& [stage, ms] : r.timingsMs) out.addTiming(label + ": " + stage, ms);
     for (const std::string& stage : r.cachedStages) out.cachedStages.push_back(label + ": " + stage);
-    out.surfaces.push_back({label, r.mesh, r.lines});
+    out.surfaces.push_back({label, r.mesh, r.lines, surface.step});
     out.drawing.width = r.drawing.width;
     out.drawing.height = r.drawing.height;
     for (DrawingLayer& layer : r.drawing.layers) {

@@ -31,6 +31,10 @@ class VolumeStage {
   const std::shared_ptr<const Volume>& volume() const { return volume_; }
   // Forgets the volume (the scene went back to a mesh).
   void clear();
+  // RenderSession::setInteractive.
+  void setInteractive(bool interactive) { interactive_ = interactive; }
+  // The step an interactive view samples `volume` at (setInteractive).
+  static int interactiveStep(const Volume& volume);
 
   // The volume's working space: its bounding box's centre at the origin,
   // the box's half diagonal 1, shared by every surface.
@@ -55,12 +59,14 @@ class VolumeStage {
     std::optional<SurfaceKey> key;
     std::unique_ptr<RenderSession> session;
     double extractMs = 0;  // since the last render
+    int step = 1;          // the step it was extracted at
   };
   std::optional<VolumeKey> key_;
   std::shared_ptr<const Volume> volume_;
   ValueRange range_;
   MeshTransform transform_;
   double readMs_ = 0;
+  bool interactive_ = false;
   std::vector<Surface> surfaces_;
 };
 

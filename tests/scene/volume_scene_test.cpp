@@ -122,12 +122,12 @@ TEST_F(VolumeScene, AnIsovalueEditExtractsOnlyThatSurfaceAgain) {
   auto cached = [](const RenderResult& r, const std::string& stage) {
     return std::find(r.cachedStages.begin(), r.cachedStages.end(), stage) != r.cachedStages.end();
   };
-  EXPECT_TRUE(cached(same, "iso 2: contour"));
-  EXPECT_TRUE(cached(same, "iso 6: contour"));
+  EXPECT_TRUE(cached(same, "iso 2: contours"));
+  EXPECT_TRUE(cached(same, "iso 6: contours"));
   s.volume.surfaces[1].isovalue = 5;  // the inner sphere grows to radius 5
   const RenderResult edited = session.render(s);
-  EXPECT_TRUE(cached(edited, "iso 2: contour"));
-  EXPECT_FALSE(cached(edited, "iso 5: contour"));
+  EXPECT_TRUE(cached(edited, "iso 2: contours"));
+  EXPECT_FALSE(cached(edited, "iso 5: contours"));
   EXPECT_EQ(edited.surfaces[1].label, "iso 5");
   EXPECT_GT(edited.surfaces[1].mesh.faces, same.surfaces[1].mesh.faces);  // a larger sphere, more cells
 }

@@ -35,6 +35,7 @@ struct SurfaceResult {
   std::string label;                 // SceneSurface::label()
   MeshSummary mesh;                  // the extracted, cleaned surface
   std::vector<LineTypeStats> lines;  // its enabled types
+  int step = 1;                      // the voxel step it was extracted at
 };
 
 struct RenderResult {
@@ -121,6 +122,13 @@ class RenderSession {
   // are those of its focus surface, the last one.
   // A volume scene's volume after prepare(); nullptr for a mesh scene.
   std::shared_ptr<const Volume> volume() const;
+
+  // An interactive session (the GUI's view) draws a large volume's surfaces
+  // from every n-th voxel, n chosen so that a surface has about 60,000
+  // faces (SurfaceResult::step says which n), so a new isovalue shows in a
+  // fraction of a second; other sessions (exports, photic-render) use the
+  // scene's volume.step. Off by default.
+  void setInteractive(bool interactive);
 
   // A mesh made in memory (a volume's isosurface) drawn in place of the
   // scene's mesh file by the following prepare()/render() calls; a new

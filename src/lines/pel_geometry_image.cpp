@@ -43,23 +43,29 @@ void forTexels(const GeometryImageChart& c, F&& body) {
 }
 
 // ∂q along one grid axis (dx, dy) at texel (x, y), in texel units: central
-// where both neighbours hold q, one-sided where one does; false where none.
+// where both neighbours hold q; else one-sided, of second order where two
+// texels on that side hold q (a first-order difference at a chart's border
+// would put an O(1) error into the next derivative of the chain, and
+// spurious zeros of h along the border), of first order where only one
+// does; false where no neighbour holds q.
 bool axisDerivative(const GeometryImageChart& c, const std::vector<double>& q, const std::vector<std::uint8_t>& has,
                     int x, int y, int dx, int dy, double& out) {
-  auto holds = [&](int xx, int yy) {
+  auto holds = [&](int i) {
+    const int xx = x + i * dx, yy = y + i * dy;
     return xx >= 0 && yy >= 0 && xx < c.width && yy < c.height && has[std::size_t(yy) * c.width + xx];
   };
-  const bool lo = holds(x - dx, y - dy), hi = holds(x + dx, y + dy);
-  const std::size_t t = std::size_t(y) * c.width + x, step = std::size_t(dy) * c.width + dx;
-  if (lo && hi)
-    out = 0.5 * (q[t + step] - q[t - step]);
-  else if (hi)
-    out = q[t + step] - q[t];
-  else if (lo)
-    out = q[t] - q[t - step];
-  else
-    return false;
-  return true;
+  const std::ptrdiff_t t = std::ptrdiff_t(y) * c.width + x, step = std::ptrdiff_t(dy) * c.width + dx;
+  auto at = [&](int i) { return q[t + i * step]; };
+  if (holds(-1) && holds(1)) {
+    out = 0.5 * (at(1) - at(-1));
+    return true;
+  }
+  for (int side : {1, -1}) {
+    if (!holds(side)) continue;
+    out = holds(2 * side) ? side * (-1.5 * at(0) + 2 * at(side) - 0.5 * at(2 * side)) : side * (at(side) - at(0));
+    return true;
+  }
+  return false;
 }
 
 bool gridGradient(const GeometryImageChart& c, const std::vector<double>& q, const std::vector<std::uint8_t>& has, int x,

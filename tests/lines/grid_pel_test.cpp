@@ -139,11 +139,11 @@ TEST(GridPelConvergence, BumpThroughItsConformalMapConvergesToTheExactLines) {
     ASSERT_GT(error.n, 20u);
     EXPECT_EQ(misses, 0u);
     // A vertex whose nearest exact zero is a minimum lies where a line ends,
-    // the maxima test changing sign there: rare.
-    EXPECT_LE(minima, error.n / 50);
+    // where the exact test changes sign: it is small there.
+    EXPECT_LT(worstK, 0.25 * kScale.mean());
     EXPECT_LT(error.max, texel);
     EXPECT_GT(coverage.n, 100u);
-    if (N >= 128) EXPECT_EQ(far, 0u);  // at N = 64 one line breaks where the test changes sign
+    if (N >= 128) EXPECT_EQ(far, 0u);  // N = 64 leaves gaps a few texels long (printed)
     if (previousMean > 0) EXPECT_GT(previousMean / error.mean(), 1.8) << "N=" << N;
     previousMean = error.mean();
   }

@@ -61,6 +61,22 @@ GeometryImageChart conformalBumpChart(const GaussianBump& bump, int N, int meshN
   return c;
 }
 
+GeometryImageChart heightFieldBumpChart(const GaussianBump& bump, int N, int meshN) {
+  GeometryImageChart c = emptyChart(N, N);
+  const double tau = 2.0 / N;
+  for (int y = 0; y < N; ++y)
+    for (int x = 0; x < N; ++x) {
+      const std::size_t t = std::size_t(y) * N + x;
+      const double px = -1 + (x + 0.5) * tau, py = -1 + (y + 0.5) * tau;
+      const Vec3 n = bump.normal(px, py);
+      c.position[t] = {px, py, bump.height(px, py)};
+      c.normal[t] = n;
+      c.scale[t] = float(tau / std::sqrt(n.z));  // sqrt(1 + |∇H|²) = 1/n_z
+      c.face[t] = heightFieldFace(meshN, meshN, -1, 1, -1, 1, px, py, c.barycentric[t]);
+    }
+  return c;
+}
+
 GeometryImageChart sphereCapChart(const PlaneMap& map, int N, bool compensate) {
   GeometryImageChart c = emptyChart(N, N);
   const double tau = map.side / N, capZ = std::cos(M_PI / 3);

@@ -134,6 +134,11 @@ inline GeometryImageChart emptyChart(int width, int height) {
 // from a heightField(nx, nx) mesh over [−1, 1]².
 GeometryImageChart conformalBumpChart(const GaussianBump& bump, int N, int meshN);
 
+// The bump through its own, non-conformal map (x, y) → (x, y, H): N × N
+// texels over [−1, 1]², σ = sqrt(dA_3D/dA_2D) = 2/N · sqrt(1 + |∇H|²) as
+// the interface defines it for any map.
+GeometryImageChart heightFieldBumpChart(const GaussianBump& bump, int N, int meshN);
+
 // A spherical cap (unit sphere, within 60° of +z) resampled on N × N texels
 // over the square [lo, lo + side]² of a plane z, through a conformal map
 // z → w (dw/dz of modulus `stretch`) and the inverse stereographic

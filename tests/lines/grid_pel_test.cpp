@@ -75,6 +75,35 @@ bool nearestRoot(const GaussianBump& bump, Vec3 l, double x, double y, double re
 }
 
 Vec3 onBump(const GaussianBump& bump, Vec2 p) { return {p.x, p.y, bump.height(p.x, p.y)}; }
+
+// The distances of a line set's vertices (within 0.7 of the top, away from
+// the one-sided stencils of the border) to the exact zero set, and how many
+// lie nearest a minimum (D_w h ≥ 0) or find no exact zero within `reach`.
+struct BumpErrors {
+  Stats error, kScale;
+  std::size_t minima = 0, misses = 0;
+  double worstK = 0;  // the largest D_w h ≥ 0 at a nearest zero
+};
+BumpErrors bumpErrors(const GaussianBump& bump, Vec3 l, const LineSet& pel, double reach) {
+  BumpErrors m;
+  for (const Polyline& line : pel.lines)
+    for (const LineVertex& v : line.vertices) {
+      if (std::hypot(v.position.x, v.position.y) > 0.7) continue;
+      Vec2 root;
+      if (!nearestRoot(bump, l, v.position.x, v.position.y, reach, root)) {
+        ++m.misses;
+        continue;
+      }
+      m.error.add(norm(onBump(bump, root) - v.position));
+      const double k = bump.k(root.x, root.y, l);
+      m.kScale.add(std::abs(k));
+      if (k >= 0) {
+        ++m.minima;
+        m.worstK = std::max(m.worstK, k);
+      }
+    }
+  return m;
+}
 }  // namespace
 
 TEST(GridPelConvergence, BumpThroughItsConformalMapConvergesToTheExactLines) {
@@ -93,23 +122,8 @@ TEST(GridPelConvergence, BumpThroughItsConformalMapConvergesToTheExactLines) {
   for (int N : {64, 128, 256, 512}) {
     const double texel = 2.0 / N;  // plane texel; the surface texel is λ·texel ≤ texel
     const LineSet pel = gridLines(G, photic::testing::conformalBumpChart(bump, N, meshN), lights, l);
-    Stats error;
-    std::size_t minima = 0, misses = 0;
-    Stats kScale;
-    double worstK = 0;
-    for (const Polyline& line : pel.lines)
-      for (const LineVertex& v : line.vertices) {
-        if (std::hypot(v.position.x, v.position.y) > 0.7) continue;  // away from the one-sided border stencils
-        Vec2 root;
-        if (!nearestRoot(bump, l, v.position.x, v.position.y, 3 * texel, root)) {
-          ++misses;
-          continue;
-        }
-        error.add(norm(onBump(bump, root) - v.position));
-        const double k = bump.k(root.x, root.y, l);
-        kScale.add(std::abs(k));
-        if (k >= 0) ++minima, worstK = std::max(worstK, k);
-      }
+    const BumpErrors m = bumpErrors(bump, l, pel, 3 * texel);
+    const Stats& error = m.error;
     // Coverage: the exact maxima found along rays from the top all have a grid line within a texel.
     Stats coverage;
     std::size_t far = 0;
@@ -132,20 +146,28 @@ TEST(GridPelConvergence, BumpThroughItsConformalMapConvergesToTheExactLines) {
       }
     }
     std::printf("[grid PEL] bump N=%d: %zu lines, %zu vertices measured: error max %.3g mean %.3g "
-                "(%.4f / %.4f texel), %zu minima (largest D_w h %.3g, mean |D_w h| %.3g), %zu misses; exact maxima %zu, farther than a texel %zu, "
-                "max %.3g texel\n",
+                "(%.4f / %.4f texel), %zu minima (largest D_w h %.3g, mean |D_w h| %.3g), %zu misses\n",
                 N, pel.lines.size(), error.n, error.max, error.mean(), error.max / texel, error.mean() / texel,
-                minima, worstK, kScale.mean(), misses, coverage.n, far, coverage.max / texel);
+                m.minima, m.worstK, m.kScale.mean(), m.misses);
+    std::printf("[grid PEL]   exact maxima %zu, farther than a texel from a grid line %zu, max %.3g texel\n",
+                coverage.n, far, coverage.max / texel);
     ASSERT_GT(error.n, 20u);
-    EXPECT_EQ(misses, 0u);
+    EXPECT_EQ(m.misses, 0u);
     // A vertex whose nearest exact zero is a minimum lies where a line ends,
     // where the exact test changes sign: it is small there.
-    EXPECT_LT(worstK, 0.25 * kScale.mean());
+    EXPECT_LT(m.worstK, 0.25 * m.kScale.mean());
     EXPECT_LT(error.max, texel);
     EXPECT_GT(coverage.n, 100u);
     if (N >= 128) EXPECT_EQ(far, 0u);  // N = 64 leaves gaps a few texels long (printed)
     if (previousMean > 0) EXPECT_GT(previousMean / error.mean(), 1.8) << "N=" << N;
     previousMean = error.mean();
+    if (N < 256) continue;
+    // The height field's own map, with the area-ratio σ: biased, not convergent.
+    const LineSet biased = gridLines(G, photic::testing::heightFieldBumpChart(bump, N, meshN), lights, l);
+    const BumpErrors b = bumpErrors(bump, l, biased, 24 * texel);
+    std::printf("[grid PEL]   through the (x, y) map instead: error max %.3g mean %.3g (%.2f / %.2f texel), %zu misses\n",
+                b.error.max, b.error.mean(), b.error.max / texel, b.error.mean() / texel, b.misses);
+    EXPECT_GT(b.error.mean(), 10 * error.mean());
   }
 }
 

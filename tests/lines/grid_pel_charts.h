@@ -6,10 +6,20 @@
 #include <complex>
 #include <functional>
 
+#include "photic/core/Camera.h"
 #include "photic/geometry/geometry_image.h"
 #include "photic/lines/LineSet.h"
 
 namespace photic::testing {
+
+// Orthographic, looking at the origin along −l, so the headlight is the
+// directional light l (the only thing of the camera PELs read).
+inline Camera orthoToward(Vec3 l) {
+  Camera c;
+  c.projection = Camera::Projection::Orthographic;
+  c.eye = l * 5;
+  return c;
+}
 
 // A first-order dual number in two variables: value and ∂/∂x, ∂/∂y, so a
 // function written once gives its exact gradient.

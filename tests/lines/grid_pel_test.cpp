@@ -19,16 +19,6 @@ using namespace photic;
 using photic::testing::GaussianBump;
 
 namespace {
-// Orthographic, looking along −l, so the headlight is the directional light l.
-Camera orthoToward(Vec3 l) {
-  Camera c;
-  c.projection = Camera::Projection::Orthographic;
-  c.eye = l * 5;
-  c.target = {0, 0, 0};
-  c.orthoHeight = 2.5;
-  return c;
-}
-
 GeometryImage imageOf(std::vector<GeometryImageChart> charts) {
   GeometryImage image;
   image.charts = std::move(charts);
@@ -37,7 +27,7 @@ GeometryImage imageOf(std::vector<GeometryImageChart> charts) {
 }
 
 LineSet gridLines(const Geometry& G, const GeometryImageChart& chart, const PreparedLights& lights, Vec3 l) {
-  return photicExtremumLinesOnGeometryImage(G, imageOf({chart}), lights, orthoToward(l), PelParameters{});
+  return photicExtremumLinesOnGeometryImage(G, imageOf({chart}), lights, photic::testing::orthoToward(l), PelParameters{});
 }
 
 struct Stats {

@@ -45,14 +45,7 @@ bool onBorder(Vec2 p, int W, int H) {
   return p.x < e || p.y < e || p.x > W - 1 - e || p.y > H - 1 - e;
 }
 
-Camera topDown() {
-  Camera c;
-  c.projection = Camera::Projection::Orthographic;
-  c.eye = {0, 0, 5};
-  c.target = {0, 0, 0};
-  c.orthoHeight = 2.5;
-  return c;
-}
+Camera topDown() { return photic::testing::orthoToward({0, 0, 1}); }
 
 // A flat chart over [−1, 1]² (the identity map, conformal, σ = texel size)
 // whose normals make the headlight's f equal F(x, y), faces from a flat
@@ -231,8 +224,7 @@ TEST(GridPelDeterminism, SameLinesWithOneAndTwoThreads) {
   std::vector<GeometryImageChart> charts = {photic::testing::conformalBumpChart(bump, 160, 32),
                                             photic::testing::sphereCapChart(stereographic, 128),
                                             flatChart(96, 32, edgeProfile)};
-  Camera camera = topDown();
-  camera.eye = normalized({0.35, 0.2, 1}) * 5;
+  const Camera camera = photic::testing::orthoToward(normalized({0.35, 0.2, 1}));
   auto run = [&](int threads) {
     tbb::global_control c(tbb::global_control::max_allowed_parallelism, threads);
     return linesOn(G, charts, lights, camera);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 #include "../core/parallel.h"
 #include "grid_zero_set.h"

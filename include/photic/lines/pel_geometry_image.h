@@ -48,10 +48,12 @@ GridPelFields gridPelFields(const GeometryImageChart& chart, const Geometry& geo
 // texels (edgeRegion's rule), so both ends of a crossing compare one function.
 //
 // Per chart: the zero set of h by marching squares (cells whose four corners
-// are valid; grid_zero_set.h), a crossing kept when the interpolated test is
-// negative (a maximum) and its nearer texel is own, so a line stops at the
-// last crossing inside the chart's own faces (within a texel of the seam,
-// where the neighbouring chart's line takes over). Crossings become line
+// are valid; a cell with four crossings split by the sign of its bilinear
+// centre), a crossing kept when the interpolated test is negative (a
+// maximum) and its nearer texel is own, a segment drawn when both its
+// crossings are kept; so a line stops at its last crossing inside the
+// chart's own faces, within one cell of the seam, where the neighbouring
+// chart's line takes over (the pieces are not joined). Crossings become line
 // vertices by linear interpolation along their grid edge: position, normal
 // (renormalised), g; face = the nearer texel's face. Charts run in parallel,
 // each into its own list, joined in chart order (deterministic for any

@@ -179,6 +179,11 @@ void applyFlags(const Flags& f, CLI::App& app, Scene& scene) {
       throw UsageError("--contours-on-creases: expected on or off (got '" + f.contoursOnCreases + "')");
     scene.lineType(LineType::Contour).onCreases = v == "on";
   }
+  if (given("--gim-resolution")) {
+    const int n = wholeNumber(f.gimResolution, "--gim-resolution", 0, 4096);
+    if (n != 0 && n < 16) throw UsageError("--gim-resolution: N must be 0 (automatic) or 16..4096 (got " + f.gimResolution + ")");
+    scene.lineType(LineType::PelGeometryImage).resolution = n;
+  }
   if (given("--shading")) {
     if (lower(f.shading) == "none") {
       scene.shading.enabled = false;
@@ -286,6 +291,9 @@ int run(int argc, char** argv) {
   app.add_option("--isophote-levels", f.isophoteLevels, "isophote levels L1,L2,... of f in [-1, 1]");
   app.add_option("--contours-on-creases", f.contoursOnCreases,
                  "on or off: contours also along creases seen edge-on, one face toward the viewer (default on)");
+  app.add_option("--gim-resolution", f.gimResolution,
+                 "pel-gim: the geometry image's resolution N, its texels about N x N (default 0: 3 sqrt(vertices), "
+                 "clamped to 128..2048)");
   app.add_option("--shading", f.shading, "shaded model under the lines: lambert, toon, gooch, hemisphere, flat or none");
   app.add_option("--pel-threshold", f.pelThreshold, "PEL strength threshold: VALUE or pPERCENTILE (default " +
                                                         toString(kDefaultPelThreshold) + ")");

@@ -19,7 +19,7 @@ struct Flags {
   std::string input;
   std::vector<std::string> outputs;
   std::string size, view, eye, target, up, fov, ortho, lines, pelThreshold, smooth, background, stats, saveScene;
-  std::string shading, isophoteLevels, smoothCurvatures, contoursOnCreases, dpi;
+  std::string shading, isophoteLevels, smoothCurvatures, contoursOnCreases, dpi, gimResolution;
   std::vector<std::string> lights, trims, thresholds, optimizeLights;
   bool hidden = false, rejectNonManifold = false, noWeld = false, compare = false;
   int threads = 0;

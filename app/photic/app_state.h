@@ -226,6 +226,8 @@ void setHiddenLines(AppState& state, bool on);
 void setWeldVertices(AppState& state, bool on);
 // Contours also along the creases seen edge-on (LineTypeSettings::onCreases).
 void setContoursOnCreases(AppState& state, bool on);
+// A geometry-image type's grid resolution N (0 automatic).
+void setGridResolution(AppState& state, LineType type, int resolution);
 void setExportSize(AppState& state, int width, int height);
 // A volume scene's edits (edits_volume.cpp); surfaces numbered from 0.
 void setIsovalue(AppState& state, int surface, double value, const std::string& mergeKey = {});

@@ -77,6 +77,13 @@ void setWeldVertices(AppState& state, bool on) {
   commit(state, on ? "Weld vertices" : "Keep coincident vertices apart", next);
 }
 
+void setGridResolution(AppState& state, LineType type, int resolution) {
+  if (!lineTypeInfo(type).hasResolution) throw ParameterError(toString(type) + " has no grid resolution");
+  Scene next = editable(state);
+  editedLineType(next, state.tools, type).resolution = resolution;
+  commit(state, "Grid resolution of " + toString(type) + " " + std::to_string(resolution), next);
+}
+
 void setContoursOnCreases(AppState& state, bool on) {
   Scene next = editable(state);
   editedLineType(next, state.tools, LineType::Contour).onCreases = on;

@@ -180,6 +180,16 @@ void lineTypeRow(Ui& ui, AppState& state, LineType type) {
         ImGui::SetTooltip("also draw the creases seen edge-on (one face toward the viewer, one away): the outline "
                           "where the surface folds sharply, which the vertex normals average away");
     }
+    if (lineTypeInfo(type).hasResolution) {
+      int n = settings.resolution;
+      ImGui::SetNextItemWidth(120);
+      ImGui::InputInt("grid N (0 auto)", &n, 64, 256);
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("the geometry image's texels add up to about N x N (0: 3 sqrt(vertices), 128..2048)");
+      if (ImGui::IsItemDeactivatedAfterEdit())
+        runBusy(ui, state.feedback, "Building the geometry image ...",
+                [&state, type, n] { setGridResolution(state, type, n); });
+    }
     if (lineTypeInfo(type).hasLevels) {
       std::string& levels = ui.levelsText[index];
       if (ui.editingLevels != index) levels = levelsText(settings.levels);

@@ -240,6 +240,9 @@ void ScriptRunner::run(Ui& ui, AppState& s, const Line& line) {
   } else if (c == "contours-on-creases") {
     need(1, "contours-on-creases on|off");
     setContoursOnCreases(s, onOff(w[1]));
+  } else if (c == "grid-resolution") {
+    need(2, "grid-resolution TYPE N");
+    setGridResolution(s, lineTypeFromString(w[1]), integer(w[2]));
   } else if (c == "export-size") {
     need(1, "export-size WxH");
     const auto x = w[1].find('x');

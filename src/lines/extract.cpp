@@ -10,7 +10,9 @@
 #include "photic/lines/apparent_ridges.h"
 #include "photic/lines/contours.h"
 #include "photic/lines/isophotes.h"
+#include "photic/geometry/Geometry.h"
 #include "photic/lines/mesh_features.h"
+#include "photic/lines/pel_geometry_image.h"
 #include "photic/lines/ridges.h"
 #include "photic/lines/suggestive.h"
 
@@ -31,6 +33,15 @@ LineSet extractPel(const Geometry& g, const PreparedLights& lights, const Camera
   PelParameters p;
   p.threshold = params.threshold;
   return photicExtremumLines(g, lights, camera, p, workspace ? &workspace->pel : nullptr);
+}
+
+LineSet extractPelOnGeometryImage(const Geometry& g, const PreparedLights& lights, const Camera& camera,
+                                  const LineParameters& params, LineWorkspace*) {
+  PelParameters p;
+  p.threshold = params.threshold;
+  LineSet out = photicExtremumLinesOnGeometryImage(g, g.geometryImage(params.resolution), lights, camera, p);
+  out.type = LineType::PelGeometryImage;
+  return out;
 }
 
 LineSet extractContours(const Geometry& g, const PreparedLights&, const Camera& camera, const LineParameters& params,
@@ -158,6 +169,11 @@ std::vector<LineTypeInfo> buildTable() {
                .extract = extractSuggestive<suggestiveContours>});
   t.push_back({.type = T::Pel, .name = "pel", .label = "PEL", .color = "#000000", .enabledByDefault = true,
                .threshold = kDefaultPelThreshold, .readsLights = true, .sheetOrder = 0, .extract = extractPel});
+  // The same lines from a geometry image (docs/geometry-images.md): off by
+  // default, drawn in grey so both can be compared on one drawing.
+  t.push_back({.type = T::PelGeometryImage, .name = "pel-gim", .label = "PEL (geometry image)", .color = "#505050",
+               .threshold = kDefaultPelThreshold, .readsLights = true, .hasResolution = true,
+               .extract = extractPelOnGeometryImage});
   // A flat or open model always shows its outline.
   t.push_back({.type = T::Boundary, .name = "boundaries", .label = "boundaries", .color = "#3a3f58", .width = 1.6,
                .enabledByDefault = true, .readsCamera = false, .eitherSide = true, .alongEdges = true,

@@ -67,6 +67,7 @@ struct ExtractionKey {
   double trim = 0;
   std::vector<double> levels;
   bool onCreases = true;
+  int resolution = 0;
   bool operator==(const ExtractionKey&) const = default;
 };
 
@@ -349,7 +350,7 @@ RenderResult RenderSession::render(const Scene& scene, const std::function<bool(
     TypeCache& cache = s.types[std::size_t(type)];
     ExtractionKey key{s.geometryGeneration, readsLights(type) ? s.lightsGeneration : 0,
                       readsCamera(type) ? scene.camera : SceneCamera{}, settings.threshold, settings.trim,
-                      settings.levels, settings.onCreases};
+                      settings.levels, settings.onCreases, settings.resolution};
     if (cache.extraction == key) {
       cached(toString(type));
     } else {
@@ -359,6 +360,7 @@ RenderResult RenderSession::render(const Scene& scene, const std::function<bool(
         params.trim = settings.trim;
         params.levels = settings.levels;
         params.contours.onCreases = settings.onCreases;
+        params.resolution = settings.resolution;
         cache.lines =
             std::make_shared<const LineSet>(extractLines(type, geometry, s.prepared, camera, params, &s.workspace));
       }));

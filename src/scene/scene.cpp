@@ -213,6 +213,9 @@ void validateLines(const LineSettings& lines, const std::string& prefix) {
     validateThreshold(l.threshold, field + ".threshold");
     requireFinite(l.trim, field + ".trim");
     for (double level : l.levels) requireFinite(level, field + ".levels");
+    if (l.resolution != 0 && (l.resolution < 16 || l.resolution > 4096))
+      throw ParameterError(field + ".resolution must be 0 (automatic) or in 16..4096 (got " +
+                           std::to_string(l.resolution) + ")");
     validateStyle(l.visible, field + ".visible");
     validateStyle(l.hidden, field + ".hidden");
   }

@@ -295,6 +295,7 @@ void readLineType(Reader& parent, LineType type, LineTypeSettings& l) {
   if (hasTrim(type)) r.number("trim", l.trim);
   if (lineTypeInfo(type).hasLevels) r.numbers("levels", l.levels);
   if (lineTypeInfo(type).hasOnCreases) r.boolean("on_creases", l.onCreases);
+  if (lineTypeInfo(type).hasResolution) r.integer("resolution", l.resolution);
   r.boolean("fade_by_strength", l.fadeByStrength);
   if (const json* t = r.find("threshold")) {
     const std::string name = r.field("threshold");
@@ -337,6 +338,7 @@ ojson linesJson(const LineSettings& lines) {
     if (hasTrim(t)) entry["trim"] = l.trim;
     if (lineTypeInfo(t).hasLevels) entry["levels"] = l.levels;
     if (lineTypeInfo(t).hasOnCreases) entry["on_creases"] = l.onCreases;
+    if (lineTypeInfo(t).hasResolution) entry["resolution"] = l.resolution;
     entry["fade_by_strength"] = l.fadeByStrength;
   }
   return out;

@@ -45,6 +45,7 @@ enum class LineType {
   Isophote,
   MeanCurvatureZero,
   GaussianCurvatureZero,
+  PelGeometryImage,  // PELs computed on a geometry image (SPEC §1.6)
 };
 
 struct LineSet {
@@ -60,7 +61,7 @@ struct LineSet {
 };
 
 // One past the last LineType: a new type goes last in the enum and here.
-inline constexpr int kLineTypeCount = int(LineType::GaussianCurvatureZero) + 1;
+inline constexpr int kLineTypeCount = int(LineType::PelGeometryImage) + 1;
 
 std::string toString(LineType type);  // "pel", "contours", "mesh-contours", ...
 // Only the available types (extract.h) parse; throws ParameterError otherwise.

@@ -25,6 +25,7 @@ struct LineParameters {
   double trim = 0;
   std::vector<double> levels;
   ContourParameters contours;
+  int resolution = 0;  // geometry-image PELs: N (GeometryImageOptions::resolution; 0 automatic)
 };
 
 // The PEL threshold a new scene starts with. Strength is dimensionless
@@ -59,9 +60,11 @@ struct LineTypeInfo {
   // types, and lit ones whose main light follows the view), the lights.
   bool readsCamera = true;
   bool readsLights = false;
-  // Its extra parameters: isophote levels; the contours' "on creases".
+  // Its extra parameters: isophote levels; the contours' "on creases"; the
+  // geometry image's resolution N.
   bool hasLevels = false;
   bool hasOnCreases = false;
+  bool hasResolution = false;
   // How visibility tests its samples (visibility.h, SurfaceTest): lies on
   // the visibility boundary (contours); the contours' own lift; seen from
   // either side of the surface; lies along mesh edges; ridges' back-face cull.

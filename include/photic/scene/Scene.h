@@ -126,6 +126,8 @@ struct LineTypeSettings {
   // Contours: also the creases seen edge-on, one face toward the viewer and
   // one away (ContourParameters::onCreases, docs/feature-lines.md).
   bool onCreases = true;
+  // Geometry-image PELs: the grid resolution N (0: automatic, docs/geometry-images.md).
+  int resolution = 0;
 
   bool operator==(const LineTypeSettings&) const = default;
 };

@@ -3,6 +3,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include "../core/parallel.h"
 
@@ -49,6 +50,9 @@ struct Geometry::Cache {
   // Crease edges per angle asked for (creaseEdges); a list so references stay.
   std::mutex creaseMutex;
   std::list<std::pair<double, std::vector<int>>> creaseEdges;
+  // Geometry images per resolution (geometryImage), likewise.
+  std::mutex imageMutex;
+  std::list<GeometryImage> images;
 };
 
 Geometry::Geometry(TriMesh mesh, GeometryOptions options)
@@ -271,6 +275,19 @@ const std::vector<int>& Geometry::creaseEdges(double dihedralDegrees) const {
   for (std::size_t e = 0; e < marked.size(); ++e)
     if (marked[e]) edges.push_back(int(e));
   return cache_->creaseEdges.emplace_back(dihedralDegrees, std::move(edges)).second;
+}
+
+const GeometryImage& Geometry::geometryImage(int resolution) const {
+  GeometryImageOptions options;
+  options.resolution = resolution > 0 ? resolution : automaticGeometryImageResolution(vertexCount());
+  std::lock_guard<std::mutex> lock(cache_->imageMutex);
+  for (const GeometryImage& image : cache_->images)
+    if (image.resolution == options.resolution) return image;
+  // Isolated, so a thread waiting in the build's parallel loop takes no
+  // outside task that could ask for an image and find the mutex held by itself.
+  GeometryImage image = tbb::this_task_arena::isolate(
+      [&] { return photic::geometryImage(mesh_, topology(), faceNormals(), vertexNormals(), options); });
+  return cache_->images.emplace_back(std::move(image));
 }
 
 double Geometry::featureSize() const {

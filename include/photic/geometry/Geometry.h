@@ -12,6 +12,7 @@
 
 #include "photic/geometry/GradientOperator.h"
 #include "photic/geometry/curvature.h"
+#include "photic/geometry/geometry_image.h"
 #include "photic/mesh/TriMesh.h"
 
 namespace photic {
@@ -106,6 +107,12 @@ class Geometry {
   // N0 · N1 < cos θ; faces with a zero normal (degenerate) make no crease.
   // View-independent, so cached per angle (a per-frame caller reads the list).
   const std::vector<int>& creaseEdges(double dihedralDegrees) const;
+
+  // The geometry image of this mesh (SPEC §1.6, geometry_image.h) at N =
+  // `resolution` texels per side (0: automatic, automaticGeometryImageResolution),
+  // with the default charts and margin, from faceNormals() and vertexNormals().
+  // Cached per N, as creaseEdges is per angle; 0 and the automatic N share one image.
+  const GeometryImage& geometryImage(int resolution) const;
 
   double meanEdgeLength() const;
   // The length every line trim is scaled by (docs/feature-lines.md): rtsc's

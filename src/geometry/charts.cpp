@@ -84,9 +84,68 @@ std::vector<int> DiskGrower::touchingFaces() const {
   return out;
 }
 
-}  // namespace detail
+namespace {
 
-namespace detail {
+// Queues the faces across `face`'s edges that `open` accepts.
+template <class Open>
+void queueNeighbours(const DiskGrower& grower, int face, std::deque<int>& queue, Open&& open) {
+  for (int i = 0; i < 3; ++i) {
+    const int g = grower.neighbour(face, i);
+    if (g >= 0 && open(g)) queue.push_back(g);
+  }
+}
+
+// `faces` (ascending) cut into disks by the disk rule alone: seeds in face
+// order, growth breadth first within the set.
+std::vector<std::vector<int>> diskPieces(DiskGrower& grower, const std::vector<int>& faces) {
+  std::vector<std::uint8_t> taken(faces.size(), 0);
+  const auto slot = [&](int f) {
+    const auto it = std::lower_bound(faces.begin(), faces.end(), f);
+    return it != faces.end() && *it == f ? int(it - faces.begin()) : -1;
+  };
+  const auto open = [&](int f) {
+    const int k = slot(f);
+    return k >= 0 && !taken[k];
+  };
+  std::vector<std::vector<int>> pieces;
+  std::deque<int> queue;
+  for (std::size_t s = 0; s < faces.size(); ++s) {
+    if (taken[s]) continue;
+    grower.clear();
+    grower.add(faces[s]);
+    taken[s] = 1;
+    queueNeighbours(grower, faces[s], queue, open);
+    while (!queue.empty()) {
+      const int f = queue.front();
+      queue.pop_front();
+      if (!open(f) || !grower.canJoin(f)) continue;
+      grower.add(f);
+      taken[slot(f)] = 1;
+      queueNeighbours(grower, f, queue, open);
+    }
+    pieces.push_back(grower.faces());
+    std::sort(pieces.back().begin(), pieces.back().end());
+  }
+  return pieces;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> halveChart(DiskGrower& grower, const std::vector<int>& faces,
+                                         const std::vector<double>& key) {
+  std::vector<std::pair<double, int>> order(faces.size());
+  for (std::size_t k = 0; k < faces.size(); ++k) order[k] = {key[k], faces[k]};
+  std::sort(order.begin(), order.end());
+  const std::size_t half = order.size() / 2;
+  std::vector<std::vector<int>> pieces;
+  for (const auto& [begin, end] : {std::pair{std::size_t(0), half}, std::pair{half, order.size()}}) {
+    std::vector<int> side;
+    for (std::size_t k = begin; k < end; ++k) side.push_back(order[k].second);
+    std::sort(side.begin(), side.end());
+    for (auto& piece : diskPieces(grower, side)) pieces.push_back(std::move(piece));
+  }
+  return pieces;
+}
 
 ChartGrowth growCharts(const TriMesh& mesh, const MeshTopology& topology, const std::vector<Vec3>& faceNormals,
                        double cosine) {
@@ -103,12 +162,7 @@ ChartGrowth growCharts(const TriMesh& mesh, const MeshTopology& topology, const 
   // offered again when another neighbour joins (it may then share two edges).
   // A face with a zero normal (degenerate) has no direction to deviate.
   const auto grow = [&](int id, Vec3 axis, double cone) {
-    const auto push = [&](int f) {
-      for (int i = 0; i < 3; ++i) {
-        const int g = grower.neighbour(f, i);
-        if (g >= 0 && chart[g] < 0) queue.push_back(g);
-      }
-    };
+    const auto push = [&](int f) { queueNeighbours(grower, f, queue, [&](int g) { return chart[g] < 0; }); };
     for (int f : grower.faces()) push(f);
     while (!queue.empty()) {
       const int f = queue.front();

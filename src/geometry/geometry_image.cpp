@@ -77,34 +77,74 @@ struct ChartInput {
   int marginRings;
 };
 
-GeometryImageChart buildChart(const ChartInput& in, detail::DiskGrower& grower, std::vector<int> own) {
+// A chart with its margin, flattened: the grown faces (own first), their
+// local mesh, the map and per face the 3D and uv areas.
+struct FlatChart {
+  std::vector<int> faces;
+  std::size_t ownCount = 0;
+  detail::LocalMesh local;
+  std::vector<Vec2> uv;
+  std::vector<double> area3, areaUv;
+  double ownArea3 = 0, ownAreaUv = 0;
+};
+
+// The margin's weight in the conformal energy. At full weight a margin that
+// reaches a sharp feature (a cone point's curvature spreads into the map
+// around it) bent the chart's own faces: one bunny chart whose own map
+// stretched area at most 2.4 times went to 22 with its margin. At 0.1 the
+// own faces keep their own map and the margin follows it; with the split
+// bound below, bunny charts 97 → 75 and no face of ≥ 4 texels goes unsampled.
+constexpr double kMarginWeight = 0.1;
+
+// Empty uv: the solver gave no map (the system of a disk chart is positive
+// definite, so only rounding could cause it).
+FlatChart flatten(const ChartInput& in, detail::DiskGrower& grower, const std::vector<int>& own) {
   const auto& P = in.mesh.positions;
-  const std::vector<int> faces = grownChart(grower, own, in.marginRings);
-  const detail::LocalMesh local = detail::localMesh(in.mesh, faces);
-  std::vector<Vec2> uv = detail::conformalMap(P, local);
+  FlatChart flat;
+  flat.faces = grownChart(grower, own, in.marginRings);
+  flat.ownCount = own.size();
+  flat.local = detail::localMesh(in.mesh, flat.faces);
+  flat.uv = detail::conformalMap(P, flat.local, flat.ownCount, kMarginWeight);
+  if (!std::all_of(flat.uv.begin(), flat.uv.end(), [](Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); })) {
+    flat.uv.clear();
+    return flat;
+  }
+  for (std::size_t k = 0; k < flat.faces.size(); ++k) {
+    const auto& c = in.mesh.faces[flat.faces[k]];
+    const auto& t = flat.local.triangles[k];
+    flat.area3.push_back(0.5 * norm(cross(P[c[1]] - P[c[0]], P[c[2]] - P[c[0]])));
+    flat.areaUv.push_back(0.5 * cross2(flat.uv[t[1]] - flat.uv[t[0]], flat.uv[t[2]] - flat.uv[t[0]]));
+    if (k < flat.ownCount) {
+      flat.ownArea3 += flat.area3.back();
+      flat.ownAreaUv += flat.areaUv.back();
+    }
+  }
+  return flat;
+}
+
+// Whether some own face's 3D-to-uv area ratio exceeds kMaxAreaStretch times
+// the own faces' together (a folded face always does): at the common texel
+// size that face would get under a third of the texels its area asks for
+// (σ over 1.7 texel sizes), and a face of 4 texels could miss every centre.
+constexpr double kMaxAreaStretch = 3;
+bool overstretched(const FlatChart& flat) {
+  for (std::size_t k = 0; k < flat.ownCount; ++k)
+    if (!(flat.areaUv[k] > 0) || flat.area3[k] * flat.ownAreaUv > kMaxAreaStretch * flat.ownArea3 * flat.areaUv[k])
+      return true;
+  return false;
+}
+
+// The grid of a flattened chart: uv scaled so the own faces' uv area, in
+// texels, equals their 3D area over texelSize², then rasterised.
+GeometryImageChart resample(const ChartInput& in, FlatChart& flat, std::vector<int> own) {
+  const auto& P = in.mesh.positions;
   GeometryImageChart chart;
   chart.faces = std::move(own);
-  // A map the solver could not give (the system of a disk chart is positive
-  // definite, so only rounding could cause it) leaves an empty grid.
-  if (!std::all_of(uv.begin(), uv.end(), [](Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }))
-    return chart;
-  const std::size_t ownCount = chart.faces.size();
-
-  // Scale: the own faces' uv area, in texels, equals their 3D area over texelSize².
-  const auto area3 = [&](int f) {
-    const auto& c = in.mesh.faces[f];
-    return 0.5 * norm(cross(P[c[1]] - P[c[0]], P[c[2]] - P[c[0]]));
-  };
-  const auto areaUv = [&](std::size_t k) {
-    const auto& t = local.triangles[k];
-    return 0.5 * cross2(uv[t[1]] - uv[t[0]], uv[t[2]] - uv[t[0]]);
-  };
-  double ownArea3 = 0, ownAreaUv = 0;
-  for (std::size_t k = 0; k < ownCount; ++k) {
-    ownArea3 += area3(faces[k]);
-    ownAreaUv += areaUv(k);
-  }
-  const double scale = ownAreaUv > 0 ? std::sqrt(ownArea3 / ownAreaUv) / in.texelSize : 1 / in.texelSize;
+  if (flat.uv.empty()) return chart;
+  const auto& local = flat.local;
+  std::vector<Vec2>& uv = flat.uv;
+  const double scale =
+      flat.ownAreaUv > 0 ? std::sqrt(flat.ownArea3 / flat.ownAreaUv) / in.texelSize : 1 / in.texelSize;
   Vec2 lo{INFINITY, INFINITY}, hi{-INFINITY, -INFINITY};
   for (const Vec2& p : uv) {
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
@@ -115,10 +155,10 @@ GeometryImageChart buildChart(const ChartInput& in, detail::DiskGrower& grower, 
   // σ per vertex: sqrt(3D area / texel area) over the grown chart's faces at
   // it, so the texels' σ varies smoothly (a per-face σ would jump at every edge).
   std::vector<double> vertexArea3(uv.size(), 0), vertexAreaUv(uv.size(), 0);
-  for (std::size_t k = 0; k < faces.size(); ++k)
+  for (std::size_t k = 0; k < flat.faces.size(); ++k)
     for (int v : local.triangles[k]) {
-      vertexArea3[v] += area3(faces[k]);
-      vertexAreaUv[v] += std::abs(areaUv(k));
+      vertexArea3[v] += flat.area3[k];
+      vertexAreaUv[v] += std::abs(flat.areaUv[k]) * scale * scale;
     }
   std::vector<double> sigma(uv.size());
   for (std::size_t v = 0; v < uv.size(); ++v)
@@ -134,22 +174,50 @@ GeometryImageChart buildChart(const ChartInput& in, detail::DiskGrower& grower, 
   chart.barycentric.assign(texels, Vec3{});
   chart.own.assign(texels, 0);
   // Own faces first, so a centre on the chart's boundary belongs to the chart.
-  for (std::size_t k = 0; k < faces.size(); ++k) {
+  for (std::size_t k = 0; k < flat.faces.size(); ++k) {
     const auto& t = local.triangles[k];
-    const auto& c = in.mesh.faces[faces[k]];
+    const int f = flat.faces[k];
+    const auto& c = in.mesh.faces[f];
     const Vec2 corners[3] = {uv[t[0]], uv[t[1]], uv[t[2]]};
-    const bool owned = k < ownCount;
+    const bool owned = k < flat.ownCount;
     rasterise(chart, corners, [&](std::size_t texel, Vec3 b) {
-      chart.face[texel] = faces[k];
+      chart.face[texel] = f;
       chart.barycentric[texel] = b;
       chart.own[texel] = owned;
       chart.position[texel] = b.x * P[c[0]] + b.y * P[c[1]] + b.z * P[c[2]];
       const Vec3 n = b.x * in.vertexNormals[c[0]] + b.y * in.vertexNormals[c[1]] + b.z * in.vertexNormals[c[2]];
-      chart.normal[texel] = squaredNorm(n) > 0 ? normalized(n) : in.faceNormals[faces[k]];
+      chart.normal[texel] = squaredNorm(n) > 0 ? normalized(n) : in.faceNormals[f];
       chart.scale[texel] = float(b.x * sigma[t[0]] + b.y * sigma[t[1]] + b.z * sigma[t[2]]);
     });
   }
   return chart;
+}
+
+// The grids of one chart of diskCharts. The normal cone bounds a chart's
+// curvature only on average, so a chart whose flattened map, margin
+// included, is overstretched is halved across u (the direction of the pinned diameter,
+// its long axis) and each piece flattened again, down to kMinSplitFaces.
+constexpr std::size_t kMinSplitFaces = 32;
+std::vector<GeometryImageChart> chartGrids(const ChartInput& in, detail::DiskGrower& grower, std::vector<int> cone) {
+  std::vector<GeometryImageChart> grids;
+  std::vector<std::vector<int>> work;
+  work.push_back(std::move(cone));
+  while (!work.empty()) {
+    std::vector<int> part = std::move(work.back());
+    work.pop_back();
+    FlatChart flat = flatten(in, grower, part);
+    if (part.size() >= kMinSplitFaces && !flat.uv.empty() && overstretched(flat)) {
+      std::vector<double> u(part.size());
+      for (std::size_t k = 0; k < part.size(); ++k)
+        for (int v : flat.local.triangles[k]) u[k] += flat.uv[v].x;
+      std::vector<std::vector<int>> pieces = detail::halveChart(grower, part, u);
+      // Last in, first out: the first piece is flattened next.
+      for (auto it = pieces.rbegin(); it != pieces.rend(); ++it) work.push_back(std::move(*it));
+      continue;
+    }
+    grids.push_back(resample(in, flat, std::move(part)));
+  }
+  return grids;
 }
 
 }  // namespace
@@ -160,10 +228,13 @@ GeometryImage geometryImage(const TriMesh& mesh, const MeshTopology& topology, c
   image.resolution =
       options.resolution > 0 ? options.resolution : automaticGeometryImageResolution(mesh.positions.size());
   if (mesh.faces.empty()) return image;
-  image.faceChart = diskCharts(mesh, topology, faceNormals, options.maxNormalDeviationDegrees);
-  const int chartCount = 1 + *std::max_element(image.faceChart.begin(), image.faceChart.end());
-  std::vector<std::vector<int>> own(chartCount);
-  for (int f = 0; f < int(mesh.faces.size()); ++f) own[image.faceChart[f]].push_back(f);
+  // One grower per thread (clear() resets only what a set touched); every
+  // parallel iteration below writes its own slot and works alone, so the
+  // image is the same for any thread count.
+  tbb::enumerable_thread_specific<detail::DiskGrower> growers(mesh, topology);
+  const std::vector<int> cut = diskCharts(mesh, topology, faceNormals, options.maxNormalDeviationDegrees);
+  std::vector<std::vector<int>> cones(1 + *std::max_element(cut.begin(), cut.end()));
+  for (int f = 0; f < int(mesh.faces.size()); ++f) cones[cut[f]].push_back(f);
 
   double total = 0;
   for (const auto& c : mesh.faces)
@@ -173,14 +244,16 @@ GeometryImage geometryImage(const TriMesh& mesh, const MeshTopology& topology, c
   if (!(image.texelSize > 0)) image.texelSize = 1;
 
   const ChartInput input{mesh, faceNormals, vertexNormals, image.texelSize, options.marginRings};
-  image.charts.resize(chartCount);
-  // One grower per thread (clear() resets only what a chart touched); each
-  // chart is written by one iteration, so the image is the same for any
-  // thread count.
-  tbb::enumerable_thread_specific<detail::DiskGrower> growers(mesh, topology);
-  detail::parallelFor(std::size_t(chartCount), 1, [&](std::size_t c) {
-    image.charts[c] = buildChart(input, growers.local(), std::move(own[c]));
+  std::vector<std::vector<GeometryImageChart>> grids(cones.size());
+  detail::parallelFor(cones.size(), 1, [&](std::size_t c) {
+    grids[c] = chartGrids(input, growers.local(), std::move(cones[c]));
   });
+  image.faceChart.assign(mesh.faces.size(), -1);
+  for (auto& list : grids)
+    for (GeometryImageChart& chart : list) {
+      for (int f : chart.faces) image.faceChart[f] = int(image.charts.size());
+      image.charts.push_back(std::move(chart));
+    }
   return image;
 }
 

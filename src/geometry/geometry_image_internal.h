@@ -5,6 +5,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <cstddef>
 #include <vector>
 
 #include "photic/geometry/Geometry.h"
@@ -57,6 +58,12 @@ struct ChartGrowth {
 ChartGrowth growCharts(const TriMesh& mesh, const MeshTopology& topology, const std::vector<Vec3>& faceNormals,
                        double cosine);
 
+// A chart cut in two at the median of `key` (one value per face, in the
+// order of `faces`), each half then cut into disks by the disk rule alone
+// (seeds in face order); the pieces, each ascending.
+std::vector<std::vector<int>> halveChart(DiskGrower& grower, const std::vector<int>& faces,
+                                         const std::vector<double>& key);
+
 // A submesh in its own vertex numbering.
 struct LocalMesh {
   std::vector<int> vertices;                  // local → mesh vertex, ascending
@@ -65,7 +72,10 @@ struct LocalMesh {
 LocalMesh localMesh(const TriMesh& mesh, const std::vector<int>& faces);
 
 // Least-squares conformal map (Lévy et al. 2002) of a disk-topology submesh:
-// per local vertex its (u, v). See leastSquaresConformalMap.
-std::vector<Vec2> conformalMap(const std::vector<Vec3>& positions, const LocalMesh& local);
+// per local vertex its (u, v). See leastSquaresConformalMap. The triangles
+// from index `lightFrom` on weigh `lightWeight` in the energy (a chart's
+// margin, so it follows the chart instead of bending it).
+std::vector<Vec2> conformalMap(const std::vector<Vec3>& positions, const LocalMesh& local,
+                               std::size_t lightFrom = SIZE_MAX, double lightWeight = 1);
 
 }  // namespace photic::detail

@@ -96,7 +96,8 @@ std::pair<int, int> farthestPair(const std::vector<Vec3>& positions, const Local
 
 }  // namespace
 
-std::vector<Vec2> conformalMap(const std::vector<Vec3>& positions, const LocalMesh& local) {
+std::vector<Vec2> conformalMap(const std::vector<Vec3>& positions, const LocalMesh& local, std::size_t lightFrom,
+                               double lightWeight) {
   const int n = int(local.vertices.size());
   std::vector<Vec2> uv(n, Vec2{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()});
   if (n < 3 || local.triangles.empty()) return uv;
@@ -115,7 +116,8 @@ std::vector<Vec2> conformalMap(const std::vector<Vec3>& positions, const LocalMe
   entries.reserve(12 * local.triangles.size());
   std::vector<double> rhs(2 * local.triangles.size(), 0.0);
   int row = 0;
-  for (const auto& t : local.triangles) {
+  for (std::size_t k = 0; k < local.triangles.size(); ++k) {
+    const auto& t = local.triangles[k];
     const Vec3 p0 = point(t[0]), p1 = point(t[1]), p2 = point(t[2]);
     const Vec3 normal = cross(p1 - p0, p2 - p0);
     const double doubleArea = norm(normal);
@@ -123,7 +125,7 @@ std::vector<Vec2> conformalMap(const std::vector<Vec3>& positions, const LocalMe
     if (!(doubleArea > 0)) continue;
     const Vec3 x = normalized(p1 - p0), y = cross(normal / doubleArea, x);
     const Vec2 q[3] = {{0, 0}, {norm(p1 - p0), 0}, {dot(p2 - p0, x), dot(p2 - p0, y)}};
-    const double weight = 1 / std::sqrt(2 * doubleArea);  // 1 / (2 sqrt(A))
+    const double weight = (k < lightFrom ? 1 : lightWeight) / std::sqrt(2 * doubleArea);  // 1 / (2 sqrt(A))
     for (int j = 0; j < 3; ++j) {
       const Vec2 e = q[(j + 2) % 3] - q[(j + 1) % 3];
       // Row r1: (-e.y) u_j + (-e.x) v_j; row r2: (e.x) u_j + (-e.y) v_j.

@@ -190,3 +190,159 @@ TEST(GeometryImageConformalMap, SphericalCapDistortionFallsUnderRefinement) {
     previous = worst;
   }
 }
+
+namespace {
+
+// The texel centre (x + 0.5, y + 0.5) of a chart's texel index.
+Vec2 centre(const GeometryImageChart& c, std::size_t t) { return {double(t % c.width) + 0.5, double(t / c.width) + 0.5}; }
+
+bool sameImage(const GeometryImage& a, const GeometryImage& b) {
+  if (a.resolution != b.resolution || a.texelSize != b.texelSize || a.faceChart != b.faceChart ||
+      a.charts.size() != b.charts.size())
+    return false;
+  for (std::size_t i = 0; i < a.charts.size(); ++i) {
+    const auto &p = a.charts[i], &q = b.charts[i];
+    if (p.width != q.width || p.height != q.height || p.position != q.position || p.normal != q.normal ||
+        p.scale != q.scale || p.face != q.face || p.barycentric != q.barycentric || p.own != q.own || p.faces != q.faces)
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(GeometryImage, FlatSquareIsOneChartSampledBySimilarity) {
+  Geometry g(heightField(16, 16, 0, 1, 0, 1, [](double, double) { return 0.0; }, 0.2, 3));
+  GeometryImageOptions options;
+  options.resolution = 64;
+  const GeometryImage image = geometryImage(g.mesh(), g.topology(), g.faceNormals(), g.vertexNormals(), options);
+  ASSERT_EQ(image.charts.size(), 1u);
+  EXPECT_NEAR(image.texelSize, 1.0 / 64, 1e-15);
+  const GeometryImageChart& c = image.charts[0];
+  // The map is a similarity, so position is one affine function of the texel
+  // centre: read it off three valid texels, then check every texel against it.
+  std::size_t t0 = 0;
+  while (t0 < c.face.size() && !(c.valid(int(t0 % c.width), int(t0 / c.width)) && c.valid(int(t0 % c.width) + 1, int(t0 / c.width)) &&
+                                  c.valid(int(t0 % c.width), int(t0 / c.width) + 1)))
+    ++t0;
+  ASSERT_LT(t0, c.face.size());
+  const Vec3 p0 = c.position[t0], du = c.position[t0 + 1] - p0, dv = c.position[t0 + c.width] - p0;
+  EXPECT_NEAR(norm(du), image.texelSize, 1e-12);
+  EXPECT_NEAR(dot(du, dv), 0, 1e-12);
+  float lo = INFINITY, hi = 0;
+  int inside = 0, valid = 0;
+  for (std::size_t t = 0; t < c.face.size(); ++t) {
+    const Vec2 d = centre(c, t) - centre(c, t0);
+    const Vec3 expected = p0 + d.x * du + d.y * dv;
+    const bool strictlyInside = expected.x > 1e-9 && expected.x < 1 - 1e-9 && expected.y > 1e-9 && expected.y < 1 - 1e-9;
+    inside += strictlyInside;
+    if (c.face[t] < 0) {
+      EXPECT_FALSE(strictlyInside) << "texel " << t << " inside the square but invalid";
+      continue;
+    }
+    ++valid;
+    EXPECT_LT(norm(c.position[t] - expected), 1e-10);
+    EXPECT_EQ(c.position[t].z, 0);
+    EXPECT_EQ(c.own[t], 1);
+    EXPECT_NEAR(norm(c.normal[t]), 1, 1e-12);
+    lo = std::min(lo, c.scale[t]);
+    hi = std::max(hi, c.scale[t]);
+  }
+  EXPECT_LT((hi - lo) / hi, 1e-6);
+  EXPECT_NEAR(hi, image.texelSize, 1e-6 * image.texelSize);
+  std::printf("flat square: %d × %d grid, %d valid texels (%d centres inside the square), σ %.9g..%.9g\n", c.width,
+              c.height, valid, inside, lo, hi);
+}
+
+TEST(GeometryImage, BunnyTexelsLieOnTheSurfaceAndCoverIt) {
+  const Geometry& g = bunny();
+  const auto& P = g.mesh().positions;
+  const auto& A = g.faceAreas();
+  const double area = std::accumulate(A.begin(), A.end(), 0.0);
+  for (int n : {256, 512}) {
+    const GeometryImage& image = g.geometryImage(n);
+    ASSERT_EQ(image.resolution, n);
+    ASSERT_EQ(image.faceChart.size(), g.faceCount());
+    const double h = image.texelSize;
+    EXPECT_NEAR(h * h * n * n, area, 1e-9 * area);
+    std::vector<int> ownTexels(g.faceCount(), 0);
+    std::size_t texels = 0, validCount = 0, ownCount = 0, margin = 0;
+    double worstPlane = 0, worstNormal = 0;
+    std::vector<float> sigma;
+    for (std::size_t ci = 0; ci < image.charts.size(); ++ci) {
+      const GeometryImageChart& c = image.charts[ci];
+      std::vector<int> expectedFaces;
+      for (int f = 0; f < int(g.faceCount()); ++f)
+        if (image.faceChart[f] == int(ci)) expectedFaces.push_back(f);
+      EXPECT_EQ(c.faces, expectedFaces);
+      texels += c.face.size();
+      for (std::size_t t = 0; t < c.face.size(); ++t) {
+        const int f = c.face[t];
+        if (f < 0) continue;
+        ++validCount;
+        const Vec3 b = c.barycentric[t];
+        ASSERT_TRUE(b.x >= 0 && b.x <= 1 && b.y >= 0 && b.y <= 1 && b.z >= 0 && b.z <= 1);
+        EXPECT_NEAR(b.x + b.y + b.z, 1, 1e-12);
+        const auto& k = g.mesh().faces[f];
+        EXPECT_LT(norm(c.position[t] - (b.x * P[k[0]] + b.y * P[k[1]] + b.z * P[k[2]])), 1e-12);
+        worstPlane = std::max(worstPlane, std::abs(dot(c.position[t] - P[k[0]], g.faceNormals()[f])));
+        worstNormal = std::max(worstNormal, std::abs(norm(c.normal[t]) - 1));
+        EXPECT_EQ(c.own[t], image.faceChart[f] == int(ci));
+        EXPECT_TRUE(std::isfinite(c.scale[t]) && c.scale[t] > 0);
+        sigma.push_back(c.scale[t] / float(h));
+        if (c.own[t]) {
+          ++ownCount;
+          ++ownTexels[f];
+        } else {
+          ++margin;
+        }
+      }
+    }
+    EXPECT_LT(worstPlane, 1e-9);
+    EXPECT_LT(worstNormal, 1e-9);
+    const double ownArea = double(ownCount) * h * h;
+    EXPECT_NEAR(ownArea, area, 0.05 * area);
+    EXPECT_GT(margin, 0u) << "no margin texels";
+    int large = 0, missed = 0;
+    for (int f = 0; f < int(g.faceCount()); ++f)
+      if (A[f] >= 4 * h * h) {
+        ++large;
+        missed += ownTexels[f] == 0;
+      }
+    EXPECT_EQ(missed, 0) << "faces of area ≥ 4 texels without an own texel";
+    std::sort(sigma.begin(), sigma.end());
+    std::printf("bunny N=%d: %zu charts, %zu grid texels (%.2f N²), %zu valid, %zu own (area %.4f of the mesh's), %zu "
+                "margin; %d faces ≥ 4 texels, %d without an own texel; σ/texelSize 1%% %.3f, median %.3f, 99%% %.3f; "
+                "plane distance %.2g\n",
+                n, image.charts.size(), texels, double(texels) / (double(n) * n), validCount, ownCount, ownArea / area,
+                margin, large, missed, sigma[sigma.size() / 100], sigma[sigma.size() / 2], sigma[sigma.size() * 99 / 100],
+                worstPlane);
+  }
+}
+
+TEST(GeometryImage, GeometryCachesOneImagePerResolution) {
+  Geometry g(icosphere(3));
+  const GeometryImage& automatic = g.geometryImage(0);
+  EXPECT_EQ(automatic.resolution, automaticGeometryImageResolution(g.vertexCount()));
+  EXPECT_EQ(&automatic, &g.geometryImage(automatic.resolution));
+  const GeometryImage& small = g.geometryImage(64);
+  EXPECT_EQ(small.resolution, 64);
+  EXPECT_NE(&small, &automatic);
+  EXPECT_EQ(&small, &g.geometryImage(64));
+  EXPECT_EQ(automaticGeometryImageResolution(100), 128);
+  EXPECT_EQ(automaticGeometryImageResolution(40000), 600);
+  EXPECT_EQ(automaticGeometryImageResolution(10'000'000), 2048);
+}
+
+TEST(GeometryImage, SameImageEveryTimeAndForAnyThreadCount) {
+  const Geometry& g = bunny();
+  GeometryImageOptions options;
+  options.resolution = 256;
+  const auto build = [&] { return geometryImage(g.mesh(), g.topology(), g.faceNormals(), g.vertexNormals(), options); };
+  const GeometryImage first = build();
+  EXPECT_TRUE(sameImage(first, build()));
+  for (int threads : {1, 2}) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    EXPECT_TRUE(sameImage(first, build())) << threads << " threads";
+  }
+}

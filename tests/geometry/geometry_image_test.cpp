@@ -53,7 +53,6 @@ Topology faceSetTopology(const TriMesh& mesh, const std::vector<int>& faces) {
   };
   const auto unite = [&](int a, int b) { parent[find(a)] = find(b); };
   for (int f : faces) parent[f] = f;
-  std::set<int> boundary;
   for (const auto& [edge, fs] : edgeFaces)
     if (fs.size() == 2) unite(fs[0], fs[1]);
   std::map<int, int> vparent;

@@ -172,7 +172,7 @@ std::vector<LineTypeInfo> buildTable() {
   // The same lines from a geometry image (docs/geometry-images.md): off by
   // default, drawn in grey so both can be compared on one drawing.
   t.push_back({.type = T::PelGeometryImage, .name = "pel-gim", .label = "PEL (geometry image)", .color = "#505050",
-               .threshold = kDefaultPelThreshold, .readsLights = true, .hasResolution = true,
+               .threshold = kDefaultPelThreshold, .readsLights = true, .hasResolution = true, .sheetOrder = 13,
                .extract = extractPelOnGeometryImage});
   // A flat or open model always shows its outline.
   t.push_back({.type = T::Boundary, .name = "boundaries", .label = "boundaries", .color = "#3a3f58", .width = 1.6,

@@ -8,6 +8,7 @@
 
 #include "../core/parallel.h"
 #include "grid_zero_set.h"
+#include "seam_join.h"
 #include "photic/geometry/Geometry.h"
 #include "photic/lines/strength.h"
 #include "photic/lines/trace.h"
@@ -267,8 +268,17 @@ LineSet photicExtremumLinesOnGeometryImage(const Geometry& geometry, const Geome
   });
   LineSet out;
   out.type = LineType::Pel;
-  for (auto& lines : perChart)
-    for (auto& l : lines) out.lines.push_back(std::move(l));
+  std::vector<int> chartOf;
+  for (std::size_t c = 0; c < perChart.size(); ++c)
+    for (auto& l : perChart[c]) {
+      out.lines.push_back(std::move(l));
+      chartOf.push_back(int(c));
+    }
+  // Pieces of one line in two charts stop short of their seam on either
+  // side, by 1 to 4 texels together (measured on the bunny: median 2.5,
+  // three in four within 4; docs/geometry-images.md): four texels reach
+  // across.
+  detail::joinAtSeams(out.lines, chartOf, 4.0 * image.texelSize);
   computeStrengths(out.lines);
   out.candidates = out.lines.size();
   out.threshold = applyThreshold(out.lines, params.threshold);

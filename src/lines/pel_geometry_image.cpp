@@ -82,7 +82,9 @@ void differentiate(const GeometryImageChart& c, GridFunction& F, double minGradi
   forTexels(c, [&](int x, int y, std::size_t t) {
     double fx, fy;
     if (!F.hasF[t] || !gridGradient(c, F.f, F.hasF, x, y, fx, fy)) return;
-    const double uv = std::hypot(fx, fy);
+    // Not std::hypot: gradients of f = n·l cannot overflow, and libm's hypot
+    // took a tenth of the frame.
+    const double uv = std::sqrt(fx * fx + fy * fy);
     F.g[t] = uv / c.scale[t];
     F.hasG[t] = 1;
     if (F.g[t] > minGradient) {

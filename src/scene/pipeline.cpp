@@ -14,6 +14,7 @@
 #include "photic/lines/extract.h"
 #include "photic/render/shading.h"
 #include "example_stage.h"
+#include "file_key.h"
 #include "style_stage.h"
 #include "volume_stage.h"
 
@@ -39,8 +40,7 @@ double timed(F&& f) {
 // Identifies a mesh on disk: a changed file (same path, new mtime) reloads too,
 // so an artist can re-export from a modeller while the GUI is open.
 struct MeshKey {
-  std::string path;
-  fs::file_time_type time{};
+  detail::FileKey file;
   bool rejectNonManifold = false;
   bool weldVertices = true;
   bool operator==(const MeshKey&) const = default;
@@ -48,10 +48,7 @@ struct MeshKey {
 
 MeshKey meshKey(const SceneMesh& m) {
   MeshKey k;
-  std::error_code ec;
-  k.path = fs::absolute(m.path, ec).lexically_normal().string();
-  if (ec) k.path = m.path;
-  k.time = fs::last_write_time(m.path, ec);
+  k.file = detail::fileKey(m.path);
   k.rejectNonManifold = m.rejectNonManifold;
   k.weldVertices = m.weldVertices;
   return k;

@@ -1,7 +1,6 @@
 #include "volume_stage.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -9,16 +8,11 @@
 #include "photic/mesh/load.h"
 #include "photic/mesh/reorder.h"
 #include "photic/volume/isosurface.h"
+#include "timing.h"
 
 namespace photic::detail {
 
-namespace fs = std::filesystem;
-
 namespace {
-
-double msSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::string number(double v) {
   std::ostringstream out;
@@ -84,25 +78,18 @@ Scene VolumeStage::surfaceScene(const Scene& scene, std::size_t index) {
 
 void VolumeStage::prepare(const Scene& scene) {
   const SceneVolume& sv = scene.volume;
-  VolumeKey key;
-  std::error_code ec;
-  key.path = fs::absolute(sv.path, ec).lexically_normal().string();
-  if (ec) key.path = sv.path;
-  key.time = fs::last_write_time(sv.path, ec);
-  key.raw = sv.raw;
+  const VolumeKey key{fileKey(sv.path), sv.raw};
   if (!key_ || !(*key_ == key)) {
-    const auto start = std::chrono::steady_clock::now();
-    std::shared_ptr<const Volume> volume;
-    try {
-      volume = std::make_shared<const Volume>(readVolume(sv.path, sv.raw));
-    } catch (const InputError& e) {
-      if (scene.mesh.sceneFile.empty()) throw;
-      throw InputError(scene.mesh.sceneFile + ": its volume cannot be read: " + e.what());
-    }
-    volume_ = std::move(volume);
-    range_ = valueRange(*volume_);
-    transform_ = workingSpace(*volume_);
-    readMs_ += msSince(start);
+    readMs_ += timedMs([&] {
+      try {
+        volume_ = std::make_shared<const Volume>(readVolume(sv.path, sv.raw));
+      } catch (const InputError& e) {
+        if (scene.mesh.sceneFile.empty()) throw;
+        throw InputError(scene.mesh.sceneFile + ": its volume cannot be read: " + e.what());
+      }
+      range_ = valueRange(*volume_);
+      transform_ = workingSpace(*volume_);
+    });
     key_ = key;
     for (Surface& s : surfaces_) s.key.reset();
   }
@@ -118,29 +105,34 @@ void VolumeStage::prepare(const Scene& scene) {
       throw ParameterError("volume.surfaces[" + std::to_string(i) + "].isovalue " + number(ss.isovalue) +
                            " is outside the values of " + sv.path + " (" + number(range_.min) + " to " +
                            number(range_.max) + ")");
-    const auto start = std::chrono::steady_clock::now();
-    const TriMesh world = isosurface(*volume_, ss.isovalue, {step, ss.smoothing});
-    auto loaded = std::make_shared<LoadedMesh>();
-    loaded->path = sv.path + " (" + ss.label() + ")";
-    if (world.faces.empty())
-      throw ParameterError("volume.surfaces[" + std::to_string(i) + "]: the isosurface at " + number(ss.isovalue) +
-                           " of " + sv.path + " has no faces (the level crosses no cell)");
-    PolygonSoup soup;
-    soup.positions = world.positions;
-    soup.triangles = world.faces;
-    // Marching cubes makes one vertex per crossed grid edge: nothing to weld.
-    MeshCleanOptions clean;
-    clean.weldCoincidentVertices = false;
-    loaded->mesh = cleanPolygonSoup(soup, loaded->path, clean, &loaded->report);
-    reorderForLocality(loaded->mesh);
-    loaded->transform = transform_;
-    applyTransform(loaded->mesh, transform_);
-    surface.session->useMesh(std::move(loaded));
-    surface.extractMs += msSince(start);
+    surface.extractMs += timedMs([&] { extract(surface, sv, i, step); });
     surface.key = sk;
     surface.step = step;
   }
   for (std::size_t i = 0; i < surfaces_.size(); ++i) surfaces_[i].session->prepare(surfaceScene(scene, i));
+}
+
+// Surface i at `step`: marching cubes, the mesh stage's cleaning, locality,
+// the volume's working space; handed to the surface's session.
+void VolumeStage::extract(Surface& surface, const SceneVolume& sv, std::size_t i, int step) {
+  const SceneSurface& ss = sv.surfaces[i];
+  const TriMesh world = isosurface(*volume_, ss.isovalue, {step, ss.smoothing});
+  if (world.faces.empty())
+    throw ParameterError("volume.surfaces[" + std::to_string(i) + "]: the isosurface at " + number(ss.isovalue) +
+                         " of " + sv.path + " has no faces (the level crosses no cell)");
+  auto loaded = std::make_shared<LoadedMesh>();
+  loaded->path = sv.path + " (" + ss.label() + ")";
+  PolygonSoup soup;
+  soup.positions = world.positions;
+  soup.triangles = world.faces;
+  // Marching cubes makes one vertex per crossed grid edge: nothing to weld.
+  MeshCleanOptions clean;
+  clean.weldCoincidentVertices = false;
+  loaded->mesh = cleanPolygonSoup(soup, loaded->path, clean, &loaded->report);
+  reorderForLocality(loaded->mesh);
+  loaded->transform = transform_;
+  applyTransform(loaded->mesh, transform_);
+  surface.session->useMesh(std::move(loaded));
 }
 
 RenderResult VolumeStage::render(const Scene& scene, const std::function<bool(double)>* progress) {

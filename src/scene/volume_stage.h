@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "file_key.h"
 #include "photic/scene/pipeline.h"
 #include "photic/volume/volume.h"
 
@@ -45,8 +46,7 @@ class VolumeStage {
 
  private:
   struct VolumeKey {
-    std::string path;
-    std::filesystem::file_time_type time{};
+    FileKey file;
     std::optional<RawVolumeHeader> raw;
     bool operator==(const VolumeKey&) const = default;
   };
@@ -61,6 +61,8 @@ class VolumeStage {
     double extractMs = 0;  // since the last render
     int step = 1;          // the step it was extracted at
   };
+  void extract(Surface& surface, const SceneVolume& volume, std::size_t index, int step);
+
   std::optional<VolumeKey> key_;
   std::shared_ptr<const Volume> volume_;
   ValueRange range_;

@@ -69,15 +69,30 @@ void measure(const char* name, const Geometry& g, int resolution) {
   params.threshold = kDefaultPelThreshold;  // the lines a drawing shows, not every faint fragment
   const LineSet lines = photicExtremumLinesOnGeometryImage(g, image, lights, camera, params);
   const SeamFigures s = seams(g, image, lines);
-  std::printf("%s, N = %d, %zu charts: %zu lines; %zu line ends at a seam, %zu of them with a line within a texel "
-              "(worst %.2f texels); %zu seam ends where the line stops\n",
-              name, image.resolution, image.charts.size(), lines.lines.size(), s.seamEnds, s.continued,
-              s.worstGapTexels, s.seamEnds - s.continued);
-  // A measurement (docs/geometry-images.md, "Seams"): the issue's goal, no
-  // gap longer than a cell, is not met yet; this checks only that there is
-  // something to measure.
+  // The area next to seams, against which the share of line ends there is
+  // judged: ends that seams did not cause fall there in proportion to it.
+  const MeshTopology& topo = g.topology();
+  double seamArea = 0, area = 0;
+  for (std::size_t f = 0; f < g.faceCount(); ++f) {
+    bool seam = false;
+    for (int e : topo.faceEdges[f])
+      for (int o : topo.edgeFaces[std::size_t(e)]) seam = seam || (o >= 0 && image.faceChart[std::size_t(o)] != image.faceChart[f]);
+    area += g.faceAreas()[f];
+    if (seam) seamArea += g.faceAreas()[f];
+  }
+  std::size_t ends = 0;
+  for (const Polyline& p : lines.lines) ends += p.closed ? 0 : 2;
+  std::printf("%s, N = %d, %zu charts: %zu lines, %zu ends; %zu ends at a seam (%.1f %%) where seam faces are %.2f %% "
+              "of the area; %zu of them with a line within a texel (worst %.2f texels)\n",
+              name, image.resolution, image.charts.size(), lines.lines.size(), ends, s.seamEnds,
+              100.0 * double(s.seamEnds) / double(ends), 100.0 * seamArea / area, s.continued, s.worstGapTexels);
+  // Ends that seams do not cause fall next to seams in proportion to the
+  // area there; the seams' own breaks raise the share. With pieces joined
+  // across seams it is 1.6 (bunny) and 1.9 (torus) times the area share,
+  // without the join 2.5 and 2.4 (docs/geometry-images.md, "Seams,
+  // measured"); the issue's goal, no gap longer than a cell, would be 1.
   EXPECT_GT(lines.lines.size(), 20u) << name;
-  EXPECT_GT(s.seamEnds, 0u) << name;
+  EXPECT_LT(double(s.seamEnds) / double(ends), 2.2 * seamArea / area) << name;
 }
 
 Polyline line(std::initializer_list<Vec3> points) {

@@ -100,7 +100,8 @@ if(PHOTIC_ONLY_MODULES)
 else()
 add_executable(photic-render app/photic-render/main.cpp app/photic-render/parse.cpp app/photic-render/stroke_flags.cpp
   app/photic-render/style_flags.cpp app/photic-render/from_image.cpp
-  app/photic-render/example_flags.cpp app/photic-render/volume_flags.cpp)
+  app/photic-render/example_flags.cpp app/photic-render/volume_flags.cpp
+  app/photic-render/apply_flags.cpp)
 target_link_libraries(photic-render PRIVATE photic_core CLI11::CLI11)
 target_compile_options(photic-render PRIVATE -Wall -Wextra)
 add_executable(photic-compare app/photic-compare/main.cpp)

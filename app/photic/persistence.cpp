@@ -123,7 +123,7 @@ void restoreRecovery(AppState& state) {
   if (!source.empty() && fs::is_regular_file(source, ec) && lower == ".json")
     openDocument(state, source);
   else
-    openDocument(state, recovered.mesh.path);
+    openDocument(state, recovered.volume.enabled() ? recovered.volume.path : recovered.mesh.path);
   commit(state, "Restore unsaved work", recovered);
   setView(state.view, recovered.camera);
 }

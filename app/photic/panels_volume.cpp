@@ -19,17 +19,18 @@ namespace {
 
 // The histogram as the plot draws it: log(1 + count) per bin, so the few
 // bins of bone or skin still show beside the huge background bin. Kept per
-// volume (the session's pointer changes when another volume is read).
+// volume, which it holds, so a volume read later cannot take the address it
+// is keyed by.
 struct HistogramPlot {
-  const Volume* volume = nullptr;
+  std::shared_ptr<const Volume> volume;
   std::vector<float> heights;
   ValueRange range;
 };
 
 const HistogramPlot& histogramOf(const std::shared_ptr<const Volume>& volume) {
   static HistogramPlot plot;
-  if (plot.volume != volume.get()) {
-    plot.volume = volume.get();
+  if (plot.volume != volume) {
+    plot.volume = volume;
     plot.range = valueRange(*volume);
     plot.heights.clear();
     for (std::size_t count : valueHistogram(*volume, 128)) plot.heights.push_back(std::log1p(float(count)));
@@ -82,8 +83,8 @@ void drawVolumeSection(Ui& ui, AppState& state) {
               volume->sampleType.c_str(), volume->spacing.x, volume->spacing.y, volume->spacing.z);
   const auto& result = state.view.render.result;
   if (result && !result->surfaces.empty() && result->surfaces.front().step > scene.volume.step)
-    ImGui::TextWrapped("the view samples every %d%s voxel for speed; exports use the voxel step below",
-                       result->surfaces.front().step, result->surfaces.front().step == 2 ? "nd" : result->surfaces.front().step == 3 ? "rd" : "th");
+    ImGui::TextWrapped("the view samples one voxel in %d along each axis for speed; exports use the voxel step below",
+                       result->surfaces.front().step);
   const float width = std::max(120.f, ImGui::GetContentRegionAvail().x);
   ImGui::PlotHistogram("##histogram", plot.heights.data(), int(plot.heights.size()), 0, nullptr, 0, FLT_MAX,
                        ImVec2(width, 56));

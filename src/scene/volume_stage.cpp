@@ -116,15 +116,15 @@ void VolumeStage::prepare(const Scene& scene) {
 // the volume's working space; handed to the surface's session.
 void VolumeStage::extract(Surface& surface, const SceneVolume& sv, std::size_t i, int step) {
   const SceneSurface& ss = sv.surfaces[i];
-  const TriMesh world = isosurface(*volume_, ss.isovalue, {step, ss.smoothing});
+  TriMesh world = isosurface(*volume_, ss.isovalue, {step, ss.smoothing});
   if (world.faces.empty())
     throw ParameterError("volume.surfaces[" + std::to_string(i) + "]: the isosurface at " + number(ss.isovalue) +
                          " of " + sv.path + " has no faces (the level crosses no cell)");
   auto loaded = std::make_shared<LoadedMesh>();
   loaded->path = sv.path + " (" + ss.label() + ")";
   PolygonSoup soup;
-  soup.positions = world.positions;
-  soup.triangles = world.faces;
+  soup.positions = std::move(world.positions);
+  soup.triangles = std::move(world.faces);
   // Marching cubes makes one vertex per crossed grid edge: nothing to weld.
   MeshCleanOptions clean;
   clean.weldCoincidentVertices = false;

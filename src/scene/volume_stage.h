@@ -4,7 +4,6 @@
 // the isosurface (RenderSession::useMesh), so every later stage caches per
 // surface exactly as for a mesh. The drawings are merged in surface order.
 #pragma once
-#include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 
 #include "photic/geometry/Geometry.h"
 #include "photic/lighting/illumination.h"
@@ -51,7 +50,6 @@ SeamFigures seams(const Geometry& g, const GeometryImage& image, const LineSet& 
           nearest = std::min(nearest, norm(v.position - end->position));
       }
       const double texels = nearest / image.texelSize;
-      if (std::getenv("PHOTIC_SEAM_DEBUG")) std::printf("  seam end: nearest other line %.2f texels\n", texels);
       if (texels <= 1.0) {
         ++out.continued;
         out.worstGapTexels = std::max(out.worstGapTexels, texels);
